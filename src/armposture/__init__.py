@@ -1,0 +1,48 @@
+"""armposture: the swivel angle of the human arm for the EXO-UL7 exoskeleton.
+
+The public API is small and re-exported here; subpackages (``criteria``,
+``reaching``, ``mocap``, ``datasets``, ``drawing``, ``wrist``, ``viz``) have their
+own ``__all__``. Conventions (frames, units, signs) are in ``docs/conventions.md``
+and in :mod:`armposture.conventions`.
+"""
+
+from __future__ import annotations
+
+from .exceptions import (
+    ArmPostureError,
+    ConfigError,
+    DataFileError,
+    DegenerateFitError,
+    InputError,
+    JointLimitError,
+    MarkerError,
+    ModelError,
+    NonFiniteError,
+    OptionalDependencyError,
+    RotationError,
+    ShapeError,
+    SingularConfigurationError,
+    TrajectoryError,
+    UnreachableError,
+)
+
+__version__ = "0.1.0"
+
+__all__ = [
+    "__version__",
+    "ArmPostureError",
+    "ConfigError",
+    "DataFileError",
+    "DegenerateFitError",
+    "InputError",
+    "JointLimitError",
+    "MarkerError",
+    "ModelError",
+    "NonFiniteError",
+    "OptionalDependencyError",
+    "RotationError",
+    "ShapeError",
+    "SingularConfigurationError",
+    "TrajectoryError",
+    "UnreachableError",
+]

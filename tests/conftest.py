@@ -1,0 +1,31 @@
+"""Shared fixtures: the location of the real recordings in ``../shared/data``."""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def shared_data_dir() -> Path | None:
+    """The folder of real recordings, or None when it is absent.
+
+    ``ARMPOSTURE_DATA`` overrides the default ``<repo>/../shared/data``.
+    """
+    env = os.environ.get("ARMPOSTURE_DATA")
+    path = Path(env) if env else ROOT.parent / "shared" / "data"
+    return path if path.is_dir() else None
+
+
+@pytest.fixture(scope="session")
+def shared_data() -> Path:
+    """Path of the shared recordings; skips the test with a reason when absent."""
+    path = shared_data_dir()
+    if path is None:
+        pytest.skip(
+            "real recordings not found: set ARMPOSTURE_DATA or place them in ../shared/data"
+        )
+    return path
