@@ -26,10 +26,17 @@ from .exceptions import (
     UnreachableError,
 )
 
+from .swivel import DEFAULT_REFERENCE, elbow_circle, elbow_position, swivel_angle, swivel_frame
+
 __version__ = "0.1.0"
 
 __all__ = [
     "__version__",
+    "DEFAULT_REFERENCE",
+    "elbow_circle",
+    "elbow_position",
+    "swivel_angle",
+    "swivel_frame",
     "ArmPostureError",
     "ConfigError",
     "DataFileError",
