@@ -55,9 +55,12 @@ GEOMETRY_TOLERANCE = 1e-9
 
 
 class _MathBackend:
-    """Scalar backend: Python floats. ``atan2`` comes from NumPy, whose result can
-    differ from :func:`math.atan2` in the last bit, so that scalar and batched calls
-    agree exactly; ``sqrt``, ``sin`` and ``cos`` are correctly rounded in both."""
+    """Scalar backend: Python floats.
+
+    ``atan2`` comes from NumPy, whose result can differ from :func:`math.atan2` in the
+    last bit, so that scalar and batched calls agree exactly; ``sqrt``, ``sin`` and
+    ``cos`` give the same bits in both on this platform (tested).
+    """
 
     sqrt = staticmethod(math.sqrt)
     sin = staticmethod(math.sin)
@@ -339,8 +342,11 @@ def _elbow_inputs(shoulder, wrist, upper_arm_length, forearm_length, reference):
 
 
 def _checked_cos_alpha(d, l1: float, l2: float, tolerance: float = GEOMETRY_TOLERANCE):
-    """``cos(alpha)`` after checking reach; values within ``tolerance`` of the shell are
-    snapped onto it (stretched or fully folded arm), anything beyond raises."""
+    """``cos(alpha)`` after checking reach.
+
+    Values within ``tolerance`` of the shell are snapped onto it (stretched or fully
+    folded arm); anything beyond raises :class:`UnreachableError`.
+    """
     d = np.asarray(d)
     far = d > (l1 + l2) * (1.0 + tolerance)
     near = d < abs(l1 - l2) * (1.0 - tolerance)
