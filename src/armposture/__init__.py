@@ -25,7 +25,6 @@ from .exceptions import (
     TrajectoryError,
     UnreachableError,
 )
-
 from .swivel import DEFAULT_REFERENCE, elbow_circle, elbow_position, swivel_angle, swivel_frame
 
 __version__ = "0.1.0"
