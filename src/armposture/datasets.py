@@ -1,0 +1,198 @@
+"""Public sample recordings by name, fetched with checksums (pooch) or read offline.
+
+Each sample is a file published by another laboratory under an open licence (see
+:data:`SAMPLES`), identified by the SHA-256 of the file. :func:`fetch` returns a
+local path, in this order:
+
+1. ``$ARMPOSTURE_DATA/<path>`` when the environment variable ``ARMPOSTURE_DATA``
+   names a folder laid out as ``../shared/data`` (``pyomeca/markers_analogs.c3d``,
+   ``kineticstoolkit/...``); the file's checksum is verified, a mismatch raises;
+2. the pooch cache (``pooch.os_cache("armposture")`` unless ``cache_dir`` is given),
+   downloading from the source repository at the pinned commit when absent;
+3. otherwise :class:`~armposture.exceptions.DataFileError` saying what was tried.
+
+No data file is part of the armposture repository.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import os
+from dataclasses import dataclass
+from pathlib import Path
+
+from .exceptions import DataFileError, InputError, OptionalDependencyError
+
+__all__ = ["Sample", "SAMPLES", "ENV_VAR", "fetch", "sha256", "local_folder", "load"]
+
+#: Environment variable naming a local folder of samples (offline use, tests).
+ENV_VAR = "ARMPOSTURE_DATA"
+
+
+@dataclass(frozen=True)
+class Sample:
+    """One public sample file.
+
+    Attributes:
+        name: short name used by :func:`fetch`.
+        path: relative path in a local samples folder.
+        url: download URL (raw file of the source repository at a pinned commit).
+        sha256: checksum of the file.
+        licence: the licence and credit.
+        description: what the recording is.
+        marker_map: preset of :data:`armposture.mocap.PRESETS` for it (or "").
+    """
+
+    name: str
+    path: str
+    url: str
+    sha256: str
+    licence: str
+    description: str
+    marker_map: str = ""
+
+
+_PYOMECA = "https://raw.githubusercontent.com/pyomeca/pyomeca/3594512b142e4fa029902cc0ea3e74e4f1ef783e"
+_KTK = (
+    "https://raw.githubusercontent.com/kineticstoolkit/kineticstoolkit/"
+    "169a99d7998cbb7c06548487da030ca64b99f90f"
+)
+
+#: The registry: name -> :class:`Sample`.
+SAMPLES: dict[str, Sample] = {
+    s.name: s
+    for s in (
+        Sample(
+            "box_lifting",
+            "pyomeca/markers_analogs.c3d",
+            f"{_PYOMECA}/tests/data/markers_analogs.c3d",
+            "bda1adf05508194dcc543b6eec2bc73991f9208d60bec5e7c6fdb03b7bfd6c15",
+            "Apache-2.0 (pyomeca)",
+            "box lifting, 51 markers, 100 Hz, 580 frames, mm",
+            "pyomeca_box_lifting",
+        ),
+        Sample(
+            "wheelchair_propulsion",
+            "kineticstoolkit/kinematics_racing_propulsion.c3d",
+            f"{_KTK}/data/kinematics_racing_propulsion.c3d",
+            "7c0a9550faeadd8abd559c56b4dda568167903d0d22a595d478784bc56282d4c",
+            "Apache-2.0 (kineticstoolkit)",
+            "wheelchair racing propulsion, ~18 strokes, 41 markers, 70 Hz, m",
+            "kineticstoolkit_wheelchair",
+        ),
+        Sample(
+            "wheelchair_static",
+            "kineticstoolkit/kinematics_racing_static.c3d",
+            f"{_KTK}/data/kinematics_racing_static.c3d",
+            "dffe18c16d89cc3bfa1960dd3da9335e8461d3c711cdae8a65454705201642d7",
+            "Apache-2.0 (kineticstoolkit)",
+            "static trial of the wheelchair marker set",
+            "kineticstoolkit_wheelchair",
+        ),
+        Sample(
+            "tennis_serve",
+            "kineticstoolkit/kinematics_tennis_serve.c3d",
+            f"{_KTK}/data/kinematics_tennis_serve.c3d",
+            "c03d21bf53a8d09a567f0b26fdc76414afd29b484554bf94e68309632312ff7d",
+            "Apache-2.0 (kineticstoolkit; data by Watson, Taylor and Gaokuang, UCL Aspire CREATe)",
+            "four tennis serves, Plug-in-Gait, 50 Hz, m",
+            "kineticstoolkit_tennis_serve",
+        ),
+    )
+}
+
+
+def sha256(path: str | os.PathLike[str]) -> str:
+    """SHA-256 of a file (hex)."""
+    h = hashlib.sha256()
+    with open(path, "rb") as fh:
+        for block in iter(lambda: fh.read(1 << 20), b""):
+            h.update(block)
+    return h.hexdigest()
+
+
+def local_folder() -> Path | None:
+    """The folder named by ``ARMPOSTURE_DATA``, or None when unset."""
+    value = os.environ.get(ENV_VAR)
+    return Path(value) if value else None
+
+
+def _sample(name: str) -> Sample:
+    if name not in SAMPLES:
+        raise InputError(f"unknown sample {name!r}; available: {', '.join(SAMPLES)}")
+    return SAMPLES[name]
+
+
+def fetch(
+    name: str,
+    *,
+    folder: str | os.PathLike[str] | None = None,
+    cache_dir: str | os.PathLike[str] | None = None,
+    download: bool = True,
+) -> Path:
+    """Local path of the sample ``name``, verified against its SHA-256.
+
+    Args:
+        name: a key of :data:`SAMPLES`.
+        folder: local samples folder (default: ``$ARMPOSTURE_DATA``).
+        cache_dir: pooch cache folder (default: the user cache of ``armposture``).
+        download: allow downloading when the file is not found locally.
+
+    Returns:
+        Path of the verified file.
+
+    Raises:
+        InputError: unknown name.
+        DataFileError: a local file with a wrong checksum, or no local file and the
+            download is disabled or fails (the message lists what was tried).
+    """
+    sample = _sample(name)
+    tried: list[str] = []
+    folder = Path(folder) if folder is not None else local_folder()
+    if folder is not None:
+        candidate = folder / sample.path
+        if candidate.is_file():
+            digest = sha256(candidate)
+            if digest != sample.sha256:
+                raise DataFileError(
+                    f"{candidate}: SHA-256 {digest} does not match the registry's "
+                    f"{sample.sha256}; the file is corrupt or a different version."
+                )
+            return candidate
+        tried.append(f"{candidate} (not found; {ENV_VAR}={folder})")
+    else:
+        tried.append(f"{ENV_VAR} not set")
+    if not download:
+        raise DataFileError(f"sample {name!r} not available offline; tried: {'; '.join(tried)}")
+    try:
+        import pooch
+    except ImportError as exc:  # pragma: no cover - pooch is a dependency
+        raise OptionalDependencyError("downloading samples needs pooch: pip install pooch") from exc
+    cache = Path(cache_dir) if cache_dir is not None else Path(pooch.os_cache("armposture"))
+    try:
+        path = pooch.retrieve(
+            sample.url,
+            known_hash=f"sha256:{sample.sha256}",
+            fname=sample.path.replace("/", "__"),
+            path=cache,
+            progressbar=False,
+        )
+    except Exception as exc:  # network errors, hash mismatch (ValueError)
+        tried.append(f"download {sample.url} into {cache}: {type(exc).__name__}: {exc}")
+        raise DataFileError(
+            f"sample {name!r} could not be obtained; tried: {'; '.join(tried)}. Set "
+            f"{ENV_VAR} to a folder holding {sample.path}."
+        ) from None
+    return Path(path)
+
+
+def load(name: str, **kwargs):
+    """Fetch the sample ``name`` and read it as a :class:`~armposture.mocap.Recording`.
+
+    Args:
+        name: a key of :data:`SAMPLES`.
+        **kwargs: passed to :func:`fetch`.
+    """
+    from .mocap import read_c3d
+
+    return read_c3d(fetch(name, **kwargs))

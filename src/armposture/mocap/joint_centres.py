@@ -1,0 +1,378 @@
+"""Shoulder, elbow and wrist centres from markers, by a small declarative mapping.
+
+A :class:`ArmMarkerMap` says, for one marker set, how each centre is obtained:
+
+* :class:`Marker` - one marker as the centre (for example a lateral epicondyle
+  marker when the medial one is absent: a documented lateral bias);
+* :class:`Midpoint` - the mean of several markers (the epicondyles for the elbow,
+  the styloids for the wrist, a cluster centroid);
+* :class:`AcromionOffset` - the shoulder centre below an acromion marker by a
+  fraction of the acromion-elbow distance, along the thorax's downward axis
+  (Rab, Petuskey and Bagley 2002: 17 %, the default);
+* :class:`FunctionalSphere` - the shoulder centre as the common centre of the
+  spheres traced by humerus markers in a reference cluster's frame (linear least
+  squares; for the wheelchair trial, the arm cluster and the lateral epicondyle in
+  the frame of the acromion cluster ``ScapulaR1-3``).
+
+Presets for the three recordings in ``../shared/data`` are in :data:`PRESETS`.
+The computed centres stay in the laboratory frame; :meth:`JointCentres.in_base_frame`
+expresses them in the arm's base frame (x right, y forward, z up, origin at the
+shoulder), by the thorax frame when the map names thorax markers and by the
+declared lab axes otherwise.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..exceptions import DegenerateFitError, InputError
+from .axes import base_from_lab_matrix, thorax_rotation, to_base_frame
+from .recording import Recording
+
+__all__ = [
+    "Marker",
+    "Midpoint",
+    "AcromionOffset",
+    "FunctionalSphere",
+    "ThoraxMarkers",
+    "ArmMarkerMap",
+    "JointCentres",
+    "PRESETS",
+    "joint_centres",
+    "fit_sphere_centre",
+    "cluster_frames",
+]
+
+
+@dataclass(frozen=True)
+class Marker:
+    """The centre is one marker."""
+
+    name: str
+
+    def markers(self) -> tuple[str, ...]:
+        """Names of the markers this rule reads."""
+        return (self.name,)
+
+
+@dataclass(frozen=True)
+class Midpoint:
+    """The centre is the mean of the markers ``names`` (NaN if one is missing)."""
+
+    names: tuple[str, ...]
+
+    def markers(self) -> tuple[str, ...]:
+        """Names of the markers this rule reads."""
+        return tuple(self.names)
+
+
+@dataclass(frozen=True)
+class AcromionOffset:
+    """Shoulder centre: ``acromion - fraction * |acromion - elbow| * up_thorax``.
+
+    Attributes:
+        acromion: marker on the acromion (``ACRO_tip``, ``RSHO``).
+        fraction: offset as a fraction of the acromion-elbow centre distance
+            (0.17 after Rab et al. 2002).
+    """
+
+    acromion: str
+    fraction: float = 0.17
+
+    def markers(self) -> tuple[str, ...]:
+        """Names of the markers this rule reads."""
+        return (self.acromion,)
+
+
+@dataclass(frozen=True)
+class FunctionalSphere:
+    """Shoulder centre as the centre of rotation of humerus markers in a cluster frame.
+
+    Attributes:
+        moving: markers fixed to the humerus (each traces a sphere of its own radius
+            about the centre).
+        reference: three markers of the proximal cluster (scapula/acromion or thorax)
+            defining the frame in which the centre is fixed.
+    """
+
+    moving: tuple[str, ...]
+    reference: tuple[str, str, str]
+
+    def markers(self) -> tuple[str, ...]:
+        """Names of the markers this rule reads."""
+        return tuple(self.moving) + tuple(self.reference)
+
+
+@dataclass(frozen=True)
+class ThoraxMarkers:
+    """Markers of the ISB thorax frame (see :func:`armposture.mocap.axes.thorax_rotation`)."""
+
+    ij: str
+    c7: str
+    px: str
+    t8: str
+
+    def markers(self) -> tuple[str, ...]:
+        """Names of the markers this rule reads."""
+        return (self.ij, self.c7, self.px, self.t8)
+
+
+PointRule = Marker | Midpoint | AcromionOffset | FunctionalSphere
+
+
+@dataclass(frozen=True)
+class ArmMarkerMap:
+    """How to obtain the arm's joint centres from one marker set.
+
+    Attributes:
+        name: preset name.
+        side: ``"right"`` or ``"left"``.
+        shoulder, elbow, wrist: rules for each centre.
+        thorax: thorax markers (per-frame base frame), or None to use ``lab_axes``.
+        lab_axes: declared axis convention of the laboratory (used without thorax,
+            and for the "up" of :class:`AcromionOffset`).
+        head: rule for the head centre (Criterion I's virtual target), or None.
+        notes: where this mapping departs from anatomy, in words.
+    """
+
+    name: str
+    side: str
+    shoulder: PointRule
+    elbow: PointRule
+    wrist: PointRule
+    thorax: ThoraxMarkers | None = None
+    lab_axes: str = "x right, y forward, z up"
+    head: PointRule | None = None
+    notes: str = ""
+
+    def required_markers(self) -> tuple[str, ...]:
+        """Every marker the mapping reads."""
+        names: list[str] = []
+        for rule in (self.shoulder, self.elbow, self.wrist, self.thorax, self.head):
+            if rule is not None:
+                names.extend(n for n in rule.markers() if n not in names)
+        return tuple(names)
+
+
+#: Mappings for the recordings of ``../shared/data`` (see docs/mocap.md).
+PRESETS: dict[str, ArmMarkerMap] = {
+    "pyomeca_box_lifting": ArmMarkerMap(
+        name="pyomeca_box_lifting",
+        side="right",
+        shoulder=AcromionOffset("ACRO_tip", 0.17),
+        elbow=Midpoint(("EPICl", "EPICm")),
+        wrist=Midpoint(("STYLr", "STYLu")),
+        thorax=ThoraxMarkers(ij="STER", c7="T1", px="XIPH", t8="T10"),
+        lab_axes="x backward, y right, z up",
+        head=None,
+        notes="T1 stands for C7 and T10 for T8 in the ISB thorax frame; no head markers.",
+    ),
+    "kineticstoolkit_wheelchair": ArmMarkerMap(
+        name="kineticstoolkit_wheelchair",
+        side="right",
+        shoulder=FunctionalSphere(
+            ("ArmR1", "ArmR2", "ArmR3", "LateralEpicondyleR"),
+            ("ScapulaR1", "ScapulaR2", "ScapulaR3"),
+        ),
+        elbow=Marker("LateralEpicondyleR"),
+        wrist=Midpoint(("GloveR1", "GloveR2", "GloveR3")),
+        thorax=None,
+        lab_axes="x forward, y up, z right",
+        head=Midpoint(("Head1", "Head2", "Head3")),
+        notes=(
+            "No medial epicondyle or styloid markers: the elbow is the lateral epicondyle "
+            "marker (biased laterally, the swivel angle with it) and the wrist is the "
+            "centroid of the glove cluster on the back of the hand. The sternum marker is "
+            "missing in 97% of frames, so the lab axes are used instead of a thorax frame."
+        ),
+    ),
+    "kineticstoolkit_tennis_serve": ArmMarkerMap(
+        name="kineticstoolkit_tennis_serve",
+        side="right",
+        shoulder=AcromionOffset("RSHO", 0.17),
+        elbow=Marker("RELB"),
+        wrist=Midpoint(("RWRA", "RWRB")),
+        thorax=ThoraxMarkers(ij="CLAV", c7="C7", px="STRN", t8="T10"),
+        lab_axes="x right, y forward, z up",
+        head=Midpoint(("LFHD", "RFHD", "LBHD", "RBHD")),
+        notes="Plug-in-Gait: RELB is on the lateral epicondyle (no elbow-width offset applied).",
+    ),
+}
+
+
+@dataclass
+class JointCentres:
+    """Joint centres per frame, laboratory frame.
+
+    Attributes:
+        shoulder, elbow, wrist: shape ``(frames, 3)`` [m], NaN where not computable.
+        base_from_lab: rotation ``(frames, 3, 3)`` with ``p_base = R @ (p - shoulder)``.
+        head: shape ``(frames, 3)`` [m] or None.
+        info: how each centre was obtained (for reports).
+    """
+
+    shoulder: np.ndarray
+    elbow: np.ndarray
+    wrist: np.ndarray
+    base_from_lab: np.ndarray
+    head: np.ndarray | None = None
+    info: dict[str, object] = field(default_factory=dict)
+
+    def in_base_frame(self) -> dict[str, np.ndarray]:
+        """Elbow, wrist (and head) in the base frame (shoulder at the origin).
+
+        Returns:
+            ``{"elbow": (frames, 3), "wrist": (frames, 3), "head": (frames, 3) or
+            absent}`` [m].
+        """
+        out = {
+            "elbow": to_base_frame(self.elbow, self.shoulder, self.base_from_lab),
+            "wrist": to_base_frame(self.wrist, self.shoulder, self.base_from_lab),
+        }
+        if self.head is not None:
+            out["head"] = to_base_frame(self.head, self.shoulder, self.base_from_lab)
+        return out
+
+
+def cluster_frames(m1: np.ndarray, m2: np.ndarray, m3: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Orthonormal frames of a three-marker cluster.
+
+    Origin at ``m1``; x along ``m2 - m1``; z normal to the cluster plane; y = z x x.
+
+    Returns:
+        ``(origin (frames, 3), rotation (frames, 3, 3))`` with columns the cluster axes
+        in lab coordinates, so ``p_lab = origin + R @ p_cluster``.
+    """
+    x = m2 - m1
+    z = np.cross(x, m3 - m1)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        x = x / np.linalg.norm(x, axis=-1, keepdims=True)
+        z = z / np.linalg.norm(z, axis=-1, keepdims=True)
+    y = np.cross(z, x)
+    return m1, np.stack([x, y, z], axis=-1)
+
+
+def fit_sphere_centre(points: list[np.ndarray]) -> tuple[np.ndarray, np.ndarray, float]:
+    """Common centre of spheres traced by several points (linear least squares).
+
+    For point k at sample i: ``|p_ki|^2 = 2 c . p_ki + d_k`` with ``d_k = r_k^2 - |c|^2``.
+
+    Args:
+        points: one array ``(samples, 3)`` per moving point (NaN rows ignored).
+
+    Returns:
+        ``(centre (3,), radii (K,), rms residual [m])``.
+
+    Raises:
+        DegenerateFitError: fewer than 10 samples, or samples with too little spread
+            (the rotation explored is too small to locate a centre).
+    """
+    rows, rhs = [], []
+    k_count = len(points)
+    for k, p in enumerate(points):
+        p = p[np.all(np.isfinite(p), axis=1)]
+        a = np.zeros((len(p), 3 + k_count))
+        a[:, :3] = 2.0 * p
+        a[:, 3 + k] = 1.0
+        rows.append(a)
+        rhs.append(np.sum(p * p, axis=1))
+    a = np.concatenate(rows)
+    b = np.concatenate(rhs)
+    if len(a) < 10:
+        raise DegenerateFitError(f"sphere fit needs >= 10 samples, got {len(a)}")
+    sol, *_ = np.linalg.lstsq(a, b, rcond=None)
+    cond = np.linalg.cond(a)
+    if not np.isfinite(cond) or cond > 1e8:
+        raise DegenerateFitError(f"sphere fit is ill-conditioned (condition {cond:.3g})")
+    centre = sol[:3]
+    radii2 = sol[3:] + centre @ centre
+    if np.any(radii2 <= 0):
+        raise DegenerateFitError("sphere fit gave a negative squared radius")
+    radii = np.sqrt(radii2)
+    res = []
+    for k, p in enumerate(points):
+        p = p[np.all(np.isfinite(p), axis=1)]
+        res.append(np.linalg.norm(p - centre, axis=1) - radii[k])
+    rms = float(np.sqrt(np.mean(np.concatenate(res) ** 2)))
+    return centre, radii, rms
+
+
+def _point(rec: Recording, rule: Marker | Midpoint) -> np.ndarray:
+    if isinstance(rule, Marker):
+        return np.array(rec.markers[rule.name])
+    return np.mean([rec.markers[n] for n in rule.names], axis=0)
+
+
+def joint_centres(recording: Recording, mapping: ArmMarkerMap | str) -> JointCentres:
+    """Compute the shoulder, elbow, wrist (and head) centres of a recording.
+
+    Args:
+        recording: the recording (fill gaps first if wanted; NaN propagates).
+        mapping: an :class:`ArmMarkerMap` or the name of a preset in :data:`PRESETS`.
+
+    Returns:
+        The centres in the lab frame and the per-frame rotation to the base frame.
+
+    Raises:
+        MarkerError: a marker named by the mapping is missing (lists the available).
+        InputError: unknown preset name.
+        DegenerateFitError: the functional shoulder fit is undetermined.
+    """
+    if isinstance(mapping, str):
+        if mapping not in PRESETS:
+            raise InputError(f"unknown marker map {mapping!r}; presets: {', '.join(PRESETS)}")
+        mapping = PRESETS[mapping]
+    for n in mapping.required_markers():
+        recording.markers[n]  # raises MarkerError listing the available markers
+    n_frames = recording.n_frames
+    info: dict[str, object] = {"map": mapping.name, "notes": mapping.notes}
+
+    if mapping.thorax is not None:
+        t = mapping.thorax
+        rot = thorax_rotation(
+            recording.markers[t.ij], recording.markers[t.c7],
+            recording.markers[t.px], recording.markers[t.t8],
+        )
+        info["base_frame"] = "thorax (ISB) from markers"
+    else:
+        rot = np.broadcast_to(base_from_lab_matrix(mapping.lab_axes), (n_frames, 3, 3)).copy()
+        info["base_frame"] = f"declared lab axes {mapping.lab_axes!r}"
+
+    for part in ("elbow", "wrist"):
+        if not isinstance(getattr(mapping, part), Marker | Midpoint):
+            raise InputError(f"the {part} rule must be Marker or Midpoint")
+    elbow = _point(recording, mapping.elbow)
+    wrist = _point(recording, mapping.wrist)
+
+    rule = mapping.shoulder
+    if isinstance(rule, Marker | Midpoint):
+        shoulder = _point(recording, rule)
+    elif isinstance(rule, AcromionOffset):
+        acr = np.array(recording.markers[rule.acromion])
+        up = rot[:, 2, :]  # third row: the base z axis (up) in lab coordinates
+        dist = np.linalg.norm(acr - elbow, axis=-1, keepdims=True)
+        shoulder = acr - rule.fraction * dist * up
+        info["shoulder"] = (
+            f"{rule.acromion} - {rule.fraction:g} x |acromion - elbow| along the thorax down axis"
+        )
+    elif isinstance(rule, FunctionalSphere):
+        origin, frame = cluster_frames(*(np.array(recording.markers[n]) for n in rule.reference))
+        local = [
+            np.einsum("fji,fj->fi", frame, np.array(recording.markers[m]) - origin)
+            for m in rule.moving
+        ]
+        centre, radii, rms = fit_sphere_centre(local)
+        shoulder = origin + np.einsum("fij,j->fi", frame, centre)
+        info["shoulder"] = (
+            f"functional sphere fit of {', '.join(rule.moving)} in the frame of "
+            f"{', '.join(rule.reference)}: rms residual {1e3 * rms:.1f} mm, radii "
+            f"{', '.join(f'{1e3 * r:.0f}' for r in radii)} mm"
+        )
+        info["sphere_fit_rms_m"] = rms
+    else:  # pragma: no cover - exhaustive
+        raise InputError(f"unknown shoulder rule {rule!r}")
+
+    head = _point(recording, mapping.head) if mapping.head is not None else None
+    return JointCentres(shoulder, elbow, wrist, rot, head, info)
