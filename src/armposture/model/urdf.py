@@ -1,0 +1,420 @@
+"""URDF of the EXO-UL7 arm model (left or right), written by a deterministic generator.
+
+Layout (one URDF per arm):
+
+* links ``base_link`` (the armposture base frame: origin at the shoulder centre,
+  x to the subject's right, y forward, z up) and ``link1`` .. ``link7``; the frame
+  of ``link<i>`` *is* modified-DH frame i of :mod:`armposture.model.dh`;
+* revolute joints ``joint1`` .. ``joint7``, joint i about the z axis of DH frame i.
+  Joint i's origin is ``Rx(alpha_{i-1}) Rz(offset_i) Tz(d_i)`` in link i-1 (the
+  translation along z commutes with the joint rotation), and ``T_base`` of Table 1
+  is folded into the origin of ``joint1``. Because ``d3 = +-L1`` and ``d5 = +-L2``,
+  Pinocchio places joint 3 at the elbow and joint 5 at the wrist, on their own axes
+  (the humeral and the forearm axis): kinematically the same joints;
+* massless frames on fixed joints: ``shoulder`` (on ``base_link``, at the shoulder
+  centre), ``elbow`` (on ``link3``, the origin of DH frame 3, on the elbow axis),
+  ``wrist`` (on ``link5``, the origin of DH frame 5, where the three wrist axes
+  meet) and ``hand`` (on ``link7``, DH frame 7, origin at the wrist centre);
+* inertias from de Leva (1996) Table 4 (:mod:`armposture.model.anthropometry`):
+  upper arm on ``link3`` (CoM on the shoulder-elbow segment), forearm on ``link4``
+  (CoM on the elbow-wrist segment; link 4 turns with the elbow but not with
+  pronation), hand on ``link7`` (CoM on the hand's distal axis, which is ``+x`` of
+  frame 7 on the left arm and ``-x`` on the right arm). Links 1, 2, 5, 6 and the
+  four frames carry no mass. Principal axes follow the link axes: at q = 0 the link
+  axis nearest to the base x axis gets the mediolateral (transverse) moment, the
+  one nearest to y the anteroposterior (sagittal) moment, the segment axis the
+  longitudinal moment; for the hand, whose neutral posture at q5 = 0 has the palm
+  facing medially, the two transverse moments are swapped accordingly;
+* simple visuals (spheres at the joint centres, cylinders for the segments, a box
+  for the hand); no mesh files.
+
+Numbers are written with ``repr`` (the shortest text that reads back to the same
+float64, as exact as ``format(x, ".17g")``); the same arguments always give the same text.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from pathlib import Path
+
+import numpy as np
+
+from ..io_utils import atomic_write_text
+from .anthropometry import (
+    SegmentInertia,
+    check_segment_length,
+    segment_inertias,
+)
+from .dh import (
+    ModifiedDH,
+    base_transform,
+    check_side,
+    dh_frames,
+    dh_parameters,
+    modified_dh_transform,
+)
+from .limits import joint_limits
+
+__all__ = [
+    "FRAME_NAMES",
+    "JOINT_NAMES",
+    "LINK_NAMES",
+    "DEFAULT_BODY_MASS",
+    "DEFAULT_HEIGHT",
+    "DEFAULT_SEX",
+    "exo_ul7_urdf",
+    "write_exo_ul7_urdf",
+    "default_urdf_path",
+    "hand_distal_axis",
+    "rpy_from_matrix",
+    "matrix_from_rpy",
+]
+
+#: Fixed-joint frames every generated URDF has.
+FRAME_NAMES: tuple[str, ...] = ("shoulder", "elbow", "wrist", "hand")
+JOINT_NAMES: tuple[str, ...] = tuple(f"joint{i}" for i in range(1, 8))
+LINK_NAMES: tuple[str, ...] = ("base_link",) + tuple(f"link{i}" for i in range(1, 8))
+
+#: Subject of the committed files ``urdf/exo_ul7_{right,left}.urdf``.
+DEFAULT_BODY_MASS = 75.0  # [kg]
+DEFAULT_HEIGHT = 1.75  # [m]
+DEFAULT_SEX = "male"
+
+# URDF requires effort and velocity limits on revolute joints; armposture does not
+# use them. Nominal values, not from a source.
+_EFFORT = 100.0  # [N m]
+_VELOCITY = 10.0  # [rad/s]
+
+_SEGMENT_RADIUS = {"upper_arm": 0.045, "forearm": 0.035}  # visuals only [m]
+_JOINT_SPHERE_RADIUS = 0.05  # visuals only [m]
+_HAND_BOX = (0.08, 0.025)  # visuals only: width, thickness [m]
+
+
+def _f(x: float) -> str:
+    """Exact, deterministic float text: the shortest string that reads back to ``x``.
+
+    ``repr`` of a float64 round-trips exactly (like ``format(x, ".17g")``) and is
+    shorter; ``-0.0`` is written as ``0``.
+    """
+    x = float(x)
+    if x == 0.0:
+        return "0"
+    return repr(x)
+
+
+def _snap(v, scale: float = 1.0) -> np.ndarray:
+    """Set entries below ``1e-15 * scale`` to 0 (rounding noise of sin/cos in CoM and visuals)."""
+    v = np.array(v, dtype=float)
+    v[np.abs(v) < 1e-15 * scale] = 0.0
+    return v
+
+
+def _vec(v) -> str:
+    return " ".join(_f(x) for x in v)
+
+
+def matrix_from_rpy(rpy) -> np.ndarray:
+    """URDF rotation ``Rz(yaw) Ry(pitch) Rx(roll)`` from ``(roll, pitch, yaw)`` [rad], (3, 3)."""
+    r, p, y = (float(a) for a in rpy)
+    cr, sr = math.cos(r), math.sin(r)
+    cp, sp = math.cos(p), math.sin(p)
+    cy, sy = math.cos(y), math.sin(y)
+    return np.array(
+        [
+            [cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
+            [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
+            [-sp, cp * sr, cp * cr],
+        ]
+    )
+
+
+def rpy_from_matrix(rot: np.ndarray) -> np.ndarray:
+    """URDF ``(roll, pitch, yaw)`` [rad] of a rotation matrix (inverse of :func:`matrix_from_rpy`).
+
+    At gimbal lock (pitch = +-pi/2) roll is set to 0.
+
+    Args:
+        rot: rotation matrix, shape (3, 3).
+
+    Returns:
+        ``(roll, pitch, yaw)``, shape (3,).
+    """
+    rot = np.asarray(rot, dtype=float)
+    pitch = math.atan2(-rot[2, 0], math.hypot(rot[0, 0], rot[1, 0]))
+    if math.hypot(rot[2, 1], rot[2, 2]) < 1e-9:
+        return np.array([0.0, pitch, math.atan2(-rot[0, 1], rot[1, 1])])
+    roll = math.atan2(rot[2, 1], rot[2, 2])
+    yaw = math.atan2(rot[1, 0], rot[0, 0])
+    return np.array([roll, pitch, yaw])
+
+
+def _joint_origins(params: ModifiedDH, side: str) -> list[np.ndarray]:
+    """Origin (in the parent link) of joint i, i = 1..7, each (4, 4).
+
+    ``Rx(alpha_{i-1}) Tx(a_{i-1}) Rz(offset_i) Tz(d_i)``: the DH link transform at
+    q_i = 0; joint 1 is preceded by ``T_base``.
+    """
+    out = []
+    for i in range(7):
+        origin = modified_dh_transform(params.alpha[i], params.a[i], params.offset[i], params.d[i])
+        out.append(base_transform(side) @ origin if i == 0 else origin)
+    return out
+
+
+def hand_distal_axis(side: str) -> np.ndarray:
+    """Unit vector of DH frame 7 pointing from the wrist toward the fingers, shape (3,).
+
+    ``(+1, 0, 0)`` on the left arm, ``(-1, 0, 0)`` on the right arm: at q = 0 it
+    points straight down, along the forearm.
+    """
+    return np.array([1.0, 0.0, 0.0]) if check_side(side) == "left" else np.array([-1.0, 0.0, 0.0])
+
+
+def _resolve_lengths(
+    body_mass: float,
+    height: float,
+    sex: str,
+    upper_arm_length: float | None,
+    forearm_length: float | None,
+) -> dict[str, SegmentInertia]:
+    if upper_arm_length is not None:
+        check_segment_length(upper_arm_length, "upper_arm_length")
+    if forearm_length is not None:
+        check_segment_length(forearm_length, "forearm_length")
+    return segment_inertias(
+        body_mass,
+        height,
+        sex,
+        upper_arm_length=upper_arm_length,
+        forearm_length=forearm_length,
+    )
+
+
+def _diagonal_inertia(
+    link_rotation_at_zero: np.ndarray, seg: SegmentInertia, hand: bool = False
+) -> tuple[float, float, float]:
+    """Principal moments (ixx, iyy, izz) along the link axes.
+
+    Each link axis is matched to the base axis it is nearest to at q = 0: base x
+    (mediolateral) -> transverse moment, base y (anteroposterior) -> sagittal,
+    base z (vertical, along the hanging segment) -> longitudinal. For the hand the
+    palm faces medially at q5 = 0, so x and y exchange roles.
+    """
+    by_base_axis = {
+        0: seg.inertia_sagittal if hand else seg.inertia_transverse,
+        1: seg.inertia_transverse if hand else seg.inertia_sagittal,
+        2: seg.inertia_longitudinal,
+    }
+    nearest = [int(np.argmax(np.abs(link_rotation_at_zero[:, k]))) for k in range(3)]
+    if sorted(nearest) != [0, 1, 2]:  # pragma: no cover - a wrong DH table would land here
+        raise RuntimeError("link axes are not aligned with the base axes at q = 0")
+    return tuple(by_base_axis[b] for b in nearest)  # type: ignore[return-value]
+
+
+def _inertial_xml(mass: float, com, moments) -> list[str]:
+    ixx, iyy, izz = moments
+    return [
+        "    <inertial>",
+        f'      <origin xyz="{_vec(com)}" rpy="0 0 0"/>',
+        f'      <mass value="{_f(mass)}"/>',
+        f'      <inertia ixx="{_f(ixx)}" ixy="0" ixz="0" iyy="{_f(iyy)}" iyz="0" izz="{_f(izz)}"/>',
+        "    </inertial>",
+    ]
+
+
+def _visual_xml(geometry: str, xyz=(0.0, 0.0, 0.0), rpy=(0.0, 0.0, 0.0)) -> list[str]:
+    return [
+        "    <visual>",
+        f'      <origin xyz="{_vec(xyz)}" rpy="{_vec(rpy)}"/>',
+        f"      <geometry>{geometry}</geometry>",
+        '      <material name="arm"/>',
+        "    </visual>",
+    ]
+
+
+def _sphere(radius: float) -> str:
+    return f'<sphere radius="{_f(radius)}"/>'
+
+
+def _cylinder(radius: float, length: float) -> str:
+    return f'<cylinder radius="{_f(radius)}" length="{_f(length)}"/>'
+
+
+def exo_ul7_urdf(
+    side: str = "right",
+    *,
+    body_mass: float = DEFAULT_BODY_MASS,
+    height: float = DEFAULT_HEIGHT,
+    upper_arm_length: float | None = None,
+    forearm_length: float | None = None,
+    sex: str = DEFAULT_SEX,
+) -> str:
+    """URDF text of one EXO-UL7 arm.
+
+    Args:
+        side: ``"right"`` or ``"left"``.
+        body_mass: subject's body mass [kg] (segment masses, de Leva 1996).
+        height: subject's height [m] (segment lengths, de Leva 1996).
+        upper_arm_length: L1, shoulder to elbow centre [m]; None to scale from height.
+        forearm_length: L2, elbow to wrist centre [m]; None to scale from height.
+        sex: ``"male"`` or ``"female"`` (de Leva's two tables).
+
+    Returns:
+        The URDF document; the same arguments always give the same text.
+
+    Raises:
+        InputError: unknown side or sex, or a value outside its plausible range.
+        NonFiniteError: NaN or inf.
+
+    Example:
+        >>> text = exo_ul7_urdf("left", body_mass=60.0, height=1.65, sex="female")
+        >>> '<joint name="joint7" type="revolute">' in text
+        True
+    """
+    side = check_side(side)
+    segs = _resolve_lengths(body_mass, height, sex, upper_arm_length, forearm_length)
+    l1 = segs["upper_arm"].length
+    l2 = segs["forearm"].length
+    params = dh_parameters(side, l1, l2)
+    origins = _joint_origins(params, side)
+    lower, upper = joint_limits(side)
+    zero = dh_frames(params, np.zeros(7), base_transform(side))  # DH frames at q = 0
+
+    # Inertial data per link, in the link (= DH) frame.
+    inertials: dict[int, list[str]] = {}
+    ua = segs["upper_arm"]
+    d3 = params.d[2]
+    # Shoulder is at (0, 0, -d3) in frame 3 (the elbow is the origin).
+    com3 = (0.0, 0.0, -d3 + math.copysign(ua.com_distance, d3))
+    inertials[3] = _inertial_xml(ua.mass, com3, _diagonal_inertia(zero[3][:3, :3], ua))
+    fa = segs["forearm"]
+    wrist_in_4 = origins[4][:3, 3]  # origin of frame 5 in frame 4
+    forearm_dir = wrist_in_4 / np.linalg.norm(wrist_in_4)
+    inertials[4] = _inertial_xml(
+        fa.mass, _snap(fa.com_distance * forearm_dir), _diagonal_inertia(zero[4][:3, :3], fa)
+    )
+    ha = segs["hand"]
+    inertials[7] = _inertial_xml(
+        ha.mass,
+        ha.com_distance * hand_distal_axis(side),
+        _diagonal_inertia(zero[7][:3, :3], ha, hand=True),
+    )
+
+    visuals: dict[int, list[str]] = {
+        3: _visual_xml(_cylinder(_SEGMENT_RADIUS["upper_arm"], l1), (0.0, 0.0, -0.5 * d3))
+        + _visual_xml(_sphere(_JOINT_SPHERE_RADIUS)),
+        4: _visual_xml(
+            _cylinder(_SEGMENT_RADIUS["forearm"], l2),
+            _snap(0.5 * wrist_in_4),
+            _snap(rpy_from_matrix(_rotation_z_to(_snap(forearm_dir)))),
+        ),
+        5: _visual_xml(_sphere(0.8 * _JOINT_SPHERE_RADIUS)),
+        7: _visual_xml(
+            f'<box size="{_f(ha.length)} {_f(_HAND_BOX[0])} {_f(_HAND_BOX[1])}"/>',
+            0.5 * ha.length * hand_distal_axis(side),
+        ),
+    }
+
+    name = f"exo_ul7_{side}"
+    lines = [
+        '<?xml version="1.0"?>',
+        f"<!-- {name}: EXO-UL7 {side} arm, generated by armposture.model.urdf.exo_ul7_urdf",
+        f"     (body_mass={_f(float(body_mass))} kg,"
+        f" height={_f(float(height))} m, sex={sex}, L1={_f(l1)} m, L2={_f(l2)} m).",
+        "     Kinematics: paper 004 Tables 1-2 (modified DH, d3/d5 per armposture's",
+        "     correction of the table); inertias: de Leva 1996 Table 4; limits: AAOS.",
+        "     Do not edit: regenerate with `armposture urdf`. -->",
+        f'<robot name="{name}">',
+        '  <material name="arm"><color rgba="0.8 0.6 0.5 1"/></material>',
+        '  <link name="base_link">',
+        *_visual_xml(_sphere(_JOINT_SPHERE_RADIUS)),
+        "  </link>",
+    ]
+    for i in range(1, 8):
+        lines.append(f'  <link name="link{i}">')
+        lines.extend(inertials.get(i, []))
+        lines.extend(visuals.get(i, []))
+        lines.append("  </link>")
+    for i in range(1, 8):
+        origin = origins[i - 1]
+        parent = "base_link" if i == 1 else f"link{i - 1}"
+        lines += [
+            f'  <joint name="joint{i}" type="revolute">',
+            f'    <parent link="{parent}"/>',
+            f'    <child link="link{i}"/>',
+            f'    <origin xyz="{_vec(origin[:3, 3])}"'
+            f' rpy="{_vec(rpy_from_matrix(origin[:3, :3]))}"/>',
+            '    <axis xyz="0 0 1"/>',
+            f'    <limit lower="{_f(lower[i - 1])}" upper="{_f(upper[i - 1])}"'
+            f' effort="{_f(_EFFORT)}" velocity="{_f(_VELOCITY)}"/>',
+            "  </joint>",
+        ]
+    for frame, parent in zip(FRAME_NAMES, ("base_link", "link3", "link5", "link7"), strict=True):
+        lines += [
+            f'  <link name="{frame}"/>',
+            f'  <joint name="{frame}_frame" type="fixed">',
+            f'    <parent link="{parent}"/>',
+            f'    <child link="{frame}"/>',
+            '    <origin xyz="0 0 0" rpy="0 0 0"/>',
+            "  </joint>",
+        ]
+    lines.append("</robot>")
+    return "\n".join(lines) + "\n"
+
+
+def _rotation_z_to(direction: np.ndarray) -> np.ndarray:
+    """A rotation taking +z to the unit vector ``direction`` (for cylinder visuals), (3, 3)."""
+    z = np.asarray(direction, dtype=float)
+    helper = np.array([1.0, 0.0, 0.0]) if abs(z[0]) < 0.9 else np.array([0.0, 1.0, 0.0])
+    x = np.cross(helper, z)
+    x /= np.linalg.norm(x)
+    y = np.cross(z, x)
+    return np.column_stack([x, y, z])
+
+
+def write_exo_ul7_urdf(path: str | os.PathLike[str], side: str = "right", **kwargs) -> Path:
+    """Write :func:`exo_ul7_urdf` to ``path`` atomically and return the path.
+
+    Args:
+        path: output file.
+        side: ``"right"`` or ``"left"``.
+        **kwargs: keyword arguments of :func:`exo_ul7_urdf`.
+
+    Returns:
+        ``path`` as a :class:`~pathlib.Path`.
+    """
+    text = exo_ul7_urdf(side, **kwargs)
+    path = Path(path)
+    atomic_write_text(path, text)
+    return path
+
+
+def default_urdf_path(side: str = "right") -> Path:
+    """The committed URDF of one arm (75 kg, 1.75 m, male).
+
+    Found in an editable checkout (``<repo>/urdf/``) or in an installed wheel
+    (``armposture/_data/urdf/``).
+
+    Args:
+        side: ``"right"`` or ``"left"``.
+
+    Returns:
+        Path of ``exo_ul7_<side>.urdf``.
+
+    Raises:
+        FileNotFoundError: neither location holds the file.
+    """
+    name = f"exo_ul7_{check_side(side)}.urdf"
+    package = Path(__file__).resolve().parents[1]  # .../armposture
+    candidates = (
+        package / "_data" / "urdf" / name,  # installed wheel
+        package.parents[1] / "urdf" / name,  # editable checkout: <repo>/src/armposture
+    )
+    for candidate in candidates:
+        if candidate.is_file():
+            return candidate
+    raise FileNotFoundError(
+        f"{name} not found in {', '.join(str(c.parent) for c in candidates)}; "
+        f"write it with `armposture urdf --side {side} -o {name}`."
+    )
