@@ -1,0 +1,298 @@
+"""Parameter files of the criteria: locate, load and validate the TOML in ``criteria/``.
+
+The files live in ``<repo>/criteria/`` in a checkout and in
+``armposture/_data/criteria/`` in an installed wheel (``pyproject.toml``
+force-includes the folder); :func:`criteria_dir` finds either. Every value is
+checked on loading: a missing key, a wrong type or an out-of-range value raises
+:class:`~armposture.exceptions.ConfigError` naming the file, the key and the value.
+"""
+
+from __future__ import annotations
+
+import math
+import tomllib
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from ..exceptions import ConfigError
+
+__all__ = [
+    "ELBOW_CHOICES",
+    "JACOBIAN_CHOICES",
+    "FILTER_METHODS",
+    "CriterionOneConfig",
+    "CriterionTwoConfig",
+    "CombinedConfig",
+    "criteria_dir",
+    "load_criterion_one",
+    "load_criterion_two",
+    "load_combined",
+]
+
+#: Elbow choices in the plane through shoulder, wrist and target (see criterion_one.toml).
+ELBOW_CHOICES = ("away_from_target", "toward_target", "max_abs_projection")
+#: Manipulability ellipsoids of the brute force (see criterion_one.toml).
+JACOBIAN_CHOICES = ("shoulder_angular_velocity", "joint_rates")
+#: Filters of measured wrist trajectories (see criterion_two.toml).
+FILTER_METHODS = ("savgol", "butterworth", "none")
+
+
+def criteria_dir() -> Path:
+    """Folder holding the criteria TOML files.
+
+    Returns:
+        ``<repo>/criteria`` in an editable checkout, else the copy packaged in the
+        wheel (``armposture/_data/criteria``).
+
+    Raises:
+        ConfigError: neither folder exists (broken installation).
+    """
+    package = Path(__file__).resolve().parents[1]  # .../armposture
+    candidates = (package.parents[1] / "criteria", package / "_data" / "criteria")
+    for folder in candidates:
+        if (folder / "criterion_one.toml").is_file():
+            return folder
+    raise ConfigError(
+        "criteria parameter files not found in "
+        + " or ".join(str(c) for c in candidates)
+        + "; reinstall armposture or pass the file path explicitly."
+    )
+
+
+def _read(path: Path | str | None, default_name: str) -> tuple[dict[str, Any], Path]:
+    path = Path(path) if path is not None else criteria_dir() / default_name
+    try:
+        with open(path, "rb") as handle:
+            return tomllib.load(handle), path
+    except FileNotFoundError:
+        raise ConfigError(f"{path}: parameter file not found.") from None
+    except tomllib.TOMLDecodeError as exc:
+        raise ConfigError(f"{path}: not valid TOML: {exc}") from None
+
+
+def _get(data: dict[str, Any], path: Path, key: str) -> Any:
+    node: Any = data
+    for part in key.split("."):
+        if not isinstance(node, dict) or part not in node:
+            raise ConfigError(f"{path}: missing key {key!r}.")
+        node = node[part]
+    return node
+
+
+def _number(data, path, key, *, low=-math.inf, high=math.inf, low_open=False) -> float:
+    value = _get(data, path, key)
+    if isinstance(value, bool) or not isinstance(value, int | float) or not math.isfinite(value):
+        raise ConfigError(f"{path}: key {key!r} must be a finite number, got {value!r}.")
+    value = float(value)
+    too_low = value <= low if low_open else value < low
+    if too_low or value > high:
+        bracket = "(" if low_open else "["
+        raise ConfigError(
+            f"{path}: key {key!r} = {value!r} is outside {bracket}{low}, {high}]."
+        )
+    return value
+
+
+def _integer(data, path, key, *, low: int) -> int:
+    value = _get(data, path, key)
+    if isinstance(value, bool) or not isinstance(value, int) or value < low:
+        raise ConfigError(f"{path}: key {key!r} must be an integer >= {low}, got {value!r}.")
+    return int(value)
+
+
+def _vector(data, path, key, size: int = 3) -> tuple[float, ...]:
+    value = _get(data, path, key)
+    if (
+        not isinstance(value, list)
+        or len(value) != size
+        or not all(
+            isinstance(v, int | float) and not isinstance(v, bool) and math.isfinite(v)
+            for v in value
+        )
+    ):
+        raise ConfigError(f"{path}: key {key!r} must be a list of {size} finite numbers, "
+                          f"got {value!r}.")
+    return tuple(float(v) for v in value)
+
+
+def _choice(data, path, key, choices: tuple[str, ...]) -> str:
+    value = _get(data, path, key)
+    if value not in choices:
+        raise ConfigError(f"{path}: key {key!r} = {value!r} is not one of {', '.join(choices)}.")
+    return str(value)
+
+
+@dataclass(frozen=True)
+class CriterionOneConfig:
+    """Parameters of Criterion I (``criteria/criterion_one.toml``).
+
+    Attributes:
+        target_per_height: mouth relative to the right shoulder centre, base frame,
+            as a fraction of body height, shape ``(3,)`` [m/m].
+        reference: swivel reference vector ``a``, shape ``(3,)``.
+        elbow_choice: one of :data:`ELBOW_CHOICES`.
+        resolution: brute-force grid step [rad].
+        jacobian: one of :data:`JACOBIAN_CHOICES`.
+        source: the file it was read from.
+    """
+
+    target_per_height: tuple[float, float, float]
+    reference: tuple[float, float, float]
+    elbow_choice: str
+    resolution: float
+    jacobian: str
+    source: str = ""
+
+    def target_in_shoulder(self, height: float, side: str | None = "right"):
+        """Target relative to the shoulder centre for a subject [m], shape ``(3,)``.
+
+        Args:
+            height: body height [m].
+            side: ``"right"`` or ``"left"`` (x mirrored) or None (as the right arm).
+        """
+        import numpy as np
+
+        t = np.asarray(self.target_per_height, dtype=np.float64) * float(height)
+        if side == "left":
+            t[0] = -t[0]
+        return t
+
+
+@dataclass(frozen=True)
+class CriterionTwoConfig:
+    """Parameters of Criterion II (``criteria/criterion_two.toml``).
+
+    Attributes:
+        filter_method: one of :data:`FILTER_METHODS`.
+        window_length: Savitzky-Golay window [samples], odd.
+        polyorder: Savitzky-Golay polynomial order (< window_length).
+        cutoff_hz: Butterworth cut-off frequency [Hz].
+        order: Butterworth order.
+        resolution: swivel grid step of the global search [rad].
+        refine_tolerance: tolerance of the refinement in the best cell [rad].
+        joints: 1-based joints whose work enters eq 103.
+        locked_wrist: q5..q7 during reaching [rad].
+        source: the file it was read from.
+    """
+
+    filter_method: str
+    window_length: int
+    polyorder: int
+    cutoff_hz: float
+    order: int
+    resolution: float
+    refine_tolerance: float
+    joints: tuple[int, ...]
+    locked_wrist: tuple[float, float, float]
+    source: str = ""
+
+
+@dataclass(frozen=True)
+class CombinedConfig:
+    """Parameters of the combined estimator (``criteria/combined.toml``).
+
+    Attributes:
+        weight: weight of Criterion I in ``[0, 1]``.
+        source: the file it was read from.
+    """
+
+    weight: float
+    source: str = ""
+
+
+def load_criterion_one(path: Path | str | None = None) -> CriterionOneConfig:
+    """Load and validate ``criterion_one.toml`` (the packaged file by default).
+
+    Args:
+        path: another TOML file with the same keys.
+
+    Returns:
+        The validated parameters.
+
+    Raises:
+        ConfigError: missing file or key, wrong type, value out of range.
+    """
+    data, path = _read(path, "criterion_one.toml")
+    reference = _vector(data, path, "swivel.reference")
+    if math.hypot(*reference) == 0.0:
+        raise ConfigError(f"{path}: key 'swivel.reference' must be non-zero, got {reference}.")
+    return CriterionOneConfig(
+        target_per_height=_vector(data, path, "target.position_per_height"),  # type: ignore[arg-type]
+        reference=reference,  # type: ignore[arg-type]
+        elbow_choice=_choice(data, path, "elbow.choice", ELBOW_CHOICES),
+        resolution=_number(data, path, "brute_force.resolution", low=0.0, high=math.pi / 4,
+                           low_open=True),
+        jacobian=_choice(data, path, "brute_force.jacobian", JACOBIAN_CHOICES),
+        source=str(path),
+    )
+
+
+def load_criterion_two(path: Path | str | None = None) -> CriterionTwoConfig:
+    """Load and validate ``criterion_two.toml`` (the packaged file by default).
+
+    Args:
+        path: another TOML file with the same keys.
+
+    Returns:
+        The validated parameters.
+
+    Raises:
+        ConfigError: missing file or key, wrong type, value out of range.
+    """
+    data, path = _read(path, "criterion_two.toml")
+    window = _integer(data, path, "filter.window_length", low=3)
+    if window % 2 == 0:
+        raise ConfigError(f"{path}: key 'filter.window_length' must be odd, got {window}.")
+    polyorder = _integer(data, path, "filter.polyorder", low=0)
+    if polyorder >= window:
+        raise ConfigError(
+            f"{path}: key 'filter.polyorder' = {polyorder} must be below "
+            f"filter.window_length = {window}."
+        )
+    if polyorder < 2:
+        raise ConfigError(
+            f"{path}: key 'filter.polyorder' = {polyorder} must be >= 2 (accelerations are "
+            "taken from the smoothed positions)."
+        )
+    joints = _get(data, path, "dynamics.joints")
+    if (
+        not isinstance(joints, list)
+        or not joints
+        or not all(isinstance(j, int) and not isinstance(j, bool) and 1 <= j <= 4 for j in joints)
+        or len(set(joints)) != len(joints)
+    ):
+        raise ConfigError(
+            f"{path}: key 'dynamics.joints' must list distinct joints among 1..4, got {joints!r}."
+        )
+    return CriterionTwoConfig(
+        filter_method=_choice(data, path, "filter.method", FILTER_METHODS),
+        window_length=window,
+        polyorder=polyorder,
+        cutoff_hz=_number(data, path, "filter.cutoff_hz", low=0.0, low_open=True),
+        order=_integer(data, path, "filter.order", low=1),
+        resolution=_number(data, path, "search.resolution", low=0.0, high=math.pi / 4,
+                           low_open=True),
+        refine_tolerance=_number(data, path, "search.refine_tolerance", low=0.0, high=0.1,
+                                 low_open=True),
+        joints=tuple(int(j) for j in joints),
+        locked_wrist=_vector(data, path, "dynamics.locked_wrist"),  # type: ignore[arg-type]
+        source=str(path),
+    )
+
+
+def load_combined(path: Path | str | None = None) -> CombinedConfig:
+    """Load and validate ``combined.toml`` (the packaged file by default).
+
+    Args:
+        path: another TOML file with the same keys.
+
+    Returns:
+        The validated parameters.
+
+    Raises:
+        ConfigError: missing file or key, or a weight outside ``[0, 1]``.
+    """
+    data, path = _read(path, "combined.toml")
+    return CombinedConfig(weight=_number(data, path, "weight", low=0.0, high=1.0),
+                          source=str(path))

@@ -1,0 +1,336 @@
+"""Criterion I: the swivel angle that points the manipulability ellipsoid at the mouth.
+
+Paper 004, section 3.1 (after Kim, Miller and Rosen 2011). For a wrist position
+``W`` the elbow may sit anywhere on its circle about ``n = (W - S)/||W - S||``. The
+criterion picks the swivel angle that maximises the projection of the major axis
+``u1`` of the wrist's manipulability ellipsoid on the direction ``P_m - W`` toward a
+virtual target ``P_m`` at the mouth (eq 98). For an arm whose shoulder turns freely
+about three orthonormal axes (Lemma 1, eqs 74-97) the triangle shoulder-elbow-wrist
+has the same shape for every swivel angle, ``u1`` lies in that triangle's plane, and
+the maximum is reached when the plane contains ``P_m``: a closed form (eq 99).
+
+Closed form, as written here (two departures from the printed eq 99):
+
+* ``f = W - P_m`` and ``f'`` its part orthogonal to ``n``. The elbow direction
+  ``E - C`` is parallel to ``f'``, so ``phi = atan2(f' . v, f' . u)`` with
+  ``v = n x u`` (section 2.3). The printed ``atan2(n . (f' x u), f' . u)`` equals
+  ``atan2(-f' . v, f' . u)``: the same angle mirrored about ``u`` (wrong sign for
+  ``v = n x u``). Tested against the brute force and against the geometry.
+* The plane through ``S``, ``W`` and ``P_m`` holds **two** elbow positions: along
+  ``f'`` (on the far side of the shoulder-wrist axis from the target,
+  ``"away_from_target"``) and its mirror (``"toward_target"``, ``phi + pi``). Eqs
+  95-97 fix the slope of ``u1`` in that plane but not its sign. Orienting ``u1``
+  toward the shoulder (``u1 . n < 0``, the hand retracting toward the body, the
+  hypothesis of the section) makes the signed projection of eq 98 largest at the
+  elbow along ``f'``, which is what eq 99 returns; this is the default. With the
+  absolute value ``|u1 . (P_m - W)|`` (``"max_abs_projection"``), the mirror elbow
+  wins exactly when ``(P_m - W) . n > 0``: the wrist inside the sphere whose
+  diameter is the shoulder-mouth segment (about 2 % of the reachable positions,
+  measured by ``experiments/criteria_mirror_fraction.py``). The choice is the
+  ``elbow`` argument, defaulting to ``criteria/criterion_one.toml``.
+
+The brute force :func:`criterion_one_brute_force` evaluates eq 98 on a grid of
+swivel angles with the ellipsoid from the Jacobian that Pinocchio computes on the
+arm model, so the closed form is checked against the real kinematic chain.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import numpy as np
+
+from .._validation import as_vectors
+from ..exceptions import InputError, SingularConfigurationError, UnreachableError
+from ..swivel import BATCH, DEFAULT_REFERENCE, _check_frame, _frame_kernel, _reference
+from .config import ELBOW_CHOICES, JACOBIAN_CHOICES, load_criterion_one
+
+__all__ = [
+    "criterion_one",
+    "criterion_one_brute_force",
+    "manipulability_projection",
+    "BruteForceResult",
+]
+
+#: Relative tolerance below which the target is taken to lie on the shoulder-wrist axis.
+TARGET_TOLERANCE = 1e-9
+
+
+def _check_elbow(elbow: str) -> str:
+    if elbow not in ELBOW_CHOICES:
+        raise InputError(f"elbow must be one of {', '.join(ELBOW_CHOICES)}, got {elbow!r}.")
+    return elbow
+
+
+def criterion_one(
+    shoulder: Any,
+    wrist: Any,
+    target: Any,
+    reference: Any = DEFAULT_REFERENCE,
+    *,
+    elbow: str = "away_from_target",
+    upper_arm_length: float | None = None,
+    forearm_length: float | None = None,
+) -> np.ndarray:
+    """Criterion I swivel angle in closed form (eq 99 written with ``v = n x u``).
+
+    Args:
+        shoulder: shoulder centre ``S``, shape ``(..., 3)`` [m].
+        wrist: wrist centre ``W``, shape ``(..., 3)`` [m].
+        target: virtual target ``P_m`` (the mouth), shape ``(..., 3)`` [m], in the
+            same frame; the three broadcast together.
+        reference: swivel reference vector ``a``, shape ``(3,)``.
+        elbow: which elbow in the plane through the target (module docstring):
+            ``"away_from_target"`` (eq 99), ``"toward_target"`` or
+            ``"max_abs_projection"``.
+        upper_arm_length: ``L1`` [m]; with ``forearm_length``, wrists outside the
+            reachable shell ``[|L1 - L2|, L1 + L2]`` raise. Without them no reach
+            check is made (the formula needs no segment lengths).
+        forearm_length: ``L2`` [m].
+
+    Returns:
+        Swivel angle [rad] in ``(-pi, pi]``, shape ``(...)``.
+
+    Raises:
+        SingularConfigurationError: the target at the wrist or on the line through
+            shoulder and wrist (every plane through that line contains it), the
+            wrist at the shoulder, or ``n`` parallel to the reference.
+        UnreachableError: a wrist out of reach (only when lengths are given).
+        ShapeError, NonFiniteError, InputError: malformed input.
+
+    Example:
+        >>> import numpy as np
+        >>> from armposture.criteria import criterion_one
+        >>> # right arm reaching forward, mouth up and to the left: the elbow drops
+        >>> # and swings out to the right, a negative swivel angle
+        >>> round(float(criterion_one([0, 0, 0], [0, 0.4, -0.1], [-0.23, 0.08, 0.13])), 4)
+        -1.0067
+    """
+    elbow = _check_elbow(elbow)
+    s = as_vectors(shoulder, "shoulder")
+    w = as_vectors(wrist, "wrist")
+    m = as_vectors(target, "target")
+    try:
+        s, w, m = np.broadcast_arrays(s, w, m)
+    except ValueError:
+        raise InputError(
+            f"shoulder, wrist and target shapes {s.shape}, {w.shape}, {m.shape} do not "
+            "broadcast."
+        ) from None
+    ax, ay, az = _reference(reference)
+    with np.errstate(invalid="ignore", divide="ignore"):  # degenerate frames raise below
+        f = _frame_kernel(BATCH, s[..., 0], s[..., 1], s[..., 2], w[..., 0], w[..., 1],
+                          w[..., 2], ax, ay, az)
+    scale = max(float(np.max(np.abs(w - s))) if w.size else 1.0, 1e-3)
+    _check_frame(f, scale, 1e-9)
+    if upper_arm_length is not None or forearm_length is not None:
+        _check_reach(f.d, upper_arm_length, forearm_length)
+    gx = w[..., 0] - m[..., 0]
+    gy = w[..., 1] - m[..., 1]
+    gz = w[..., 2] - m[..., 2]
+    fu = gx * f.ux + gy * f.uy + gz * f.uz  # f' . u = f . u since u is orthogonal to n
+    fv = gx * f.vx + gy * f.vy + gz * f.vz
+    _check_target(fu, fv, gx, gy, gz, scale)
+    if elbow == "away_from_target":
+        return np.arctan2(fv, fu)
+    if elbow == "toward_target":
+        return np.arctan2(-fv, -fu)
+    fn = gx * f.nx + gy * f.ny + gz * f.nz  # (W - P_m) . n < 0  <=>  (P_m - W) . n > 0
+    return np.where(fn < 0.0, np.arctan2(-fv, -fu), np.arctan2(fv, fu))
+
+
+def _check_reach(d, l1, l2) -> None:
+    if l1 is None or l2 is None or not (l1 > 0 and l2 > 0):
+        raise InputError(
+            "give both upper_arm_length and forearm_length (positive, in metres) for the "
+            f"reach check, got {l1!r} and {l2!r}."
+        )
+    d = np.asarray(d)
+    bad = (d > (l1 + l2) * (1 + 1e-9)) | (d < abs(l1 - l2) * (1 - 1e-9))
+    if np.any(bad):
+        idx = tuple(int(i) for i in np.argwhere(bad)[0]) if bad.ndim else ()
+        raise UnreachableError(
+            f"wrist at {float(d[idx]):.6g} m from the shoulder (index {idx}) is out of reach: "
+            f"it must lie in [{abs(l1 - l2):.6g}, {l1 + l2:.6g}] m."
+        )
+
+
+def _check_target(fu, fv, gx, gy, gz, scale) -> None:
+    perp = np.hypot(fu, fv)
+    bad = perp <= TARGET_TOLERANCE * scale
+    if not np.any(bad):
+        return
+    idx = tuple(int(i) for i in np.argwhere(bad)[0]) if bad.ndim else ()
+    dist = float(np.sqrt(gx * gx + gy * gy + gz * gz)[idx])
+    if dist <= TARGET_TOLERANCE * scale:
+        raise SingularConfigurationError(
+            f"the target is at the wrist (distance {dist:.3g} m, index {idx}): the direction "
+            "toward it, and so Criterion I, is undefined; move the target (the mouth) away "
+            "from the hand."
+        )
+    raise SingularConfigurationError(
+        f"the target lies on the line through shoulder and wrist (index {idx}, "
+        f"{float(perp[idx]):.3g} m from it): every elbow plane contains it and Criterion I "
+        "does not choose a swivel angle there."
+    )
+
+
+# --------------------------------------------------------------------------- brute force
+
+
+def _shoulder_wrist(arm, data, wrist_frame: int):
+    import pinocchio as pin  # noqa: F401  (data filled by the caller)
+
+    s = data.oMi[1].translation.copy()
+    w = data.oMf[wrist_frame].translation.copy()
+    return s, w
+
+
+def manipulability_projection(
+    arm: Any, q: Any, target: Any, *, jacobian: str = "shoulder_angular_velocity"
+) -> tuple[float, np.ndarray]:
+    """Signed projection ``u1 . (P_m - W)`` of eq 98 for one configuration.
+
+    The position Jacobian of the wrist centre is Pinocchio's frame Jacobian
+    (``LOCAL_WORLD_ALIGNED``) of the arm's ``wrist`` frame, columns of joints 1-4
+    (the wrist joints do not move the wrist centre). With
+    ``jacobian="shoulder_angular_velocity"`` the three shoulder columns are mapped
+    to the upper arm's angular velocity: ``J_v,shoulder J_w,shoulder^-1``, which
+    equals ``-[W - S]x`` when the three shoulder axes meet at ``S`` (the model of
+    Lemma 1, orthonormal axes); with ``"joint_rates"`` the raw joint-rate columns
+    are used (the ellipsoid of ``sum(qdot_i^2) = 1`` for the EXO-UL7 gimbal, which
+    is not isotropic). ``u1`` is the left singular vector of the largest singular
+    value, oriented toward the shoulder (``u1 . n < 0``).
+
+    Args:
+        arm: an :class:`armposture.Arm`.
+        q: joint angles, shape ``(nq,)`` [rad].
+        target: ``P_m``, shape ``(3,)`` [m], base frame.
+        jacobian: ``"shoulder_angular_velocity"`` or ``"joint_rates"``.
+
+    Returns:
+        ``(projection, u1)``: the projection [m] and ``u1``, shape ``(3,)``.
+    """
+    import pinocchio as pin
+
+    model, data = arm.model, arm.data
+    fid = model.getFrameId("wrist")
+    J = pin.computeFrameJacobian(model, data, np.asarray(q, dtype=float), fid,
+                                 pin.ReferenceFrame.LOCAL_WORLD_ALIGNED)
+    pin.updateFramePlacement(model, data, fid)
+    s, w = _shoulder_wrist(arm, data, fid)
+    jv = J[:3, :4]
+    if jacobian == "shoulder_angular_velocity":
+        jv = np.column_stack([_skew(s - w), jv[:, 3]])
+    u, _, _ = np.linalg.svd(jv)
+    u1 = u[:, 0]
+    if u1 @ (w - s) > 0.0:
+        u1 = -u1
+    return float(u1 @ (np.asarray(target, dtype=float) - w)), u1
+
+
+def _skew(r: np.ndarray) -> np.ndarray:
+    """``[r]x`` such that ``[r]x b = r x b``."""
+    return np.array([[0.0, -r[2], r[1]], [r[2], 0.0, -r[0]], [-r[1], r[0], 0.0]])
+
+
+class BruteForceResult:
+    """What :func:`criterion_one_brute_force` found.
+
+    Attributes:
+        swivel: best swivel angle per wrist [rad], shape ``(...)``.
+        value: the maximised objective at ``swivel`` [m], shape ``(...)``.
+        grid: the swivel grid searched [rad], shape ``(N,)``.
+        values: objective on the grid, shape ``(..., N)`` [m] (NaN where a grid
+            point was outside the feasible set when ``feasible_only``).
+    """
+
+    def __init__(self, swivel, value, grid, values):
+        self.swivel = swivel
+        self.value = value
+        self.grid = grid
+        self.values = values
+
+    def __repr__(self) -> str:
+        return f"BruteForceResult(swivel shape {np.shape(self.swivel)}, {len(self.grid)} grid)"
+
+
+def criterion_one_brute_force(
+    arm: Any,
+    wrist: Any,
+    target: Any,
+    *,
+    resolution: float | None = None,
+    absolute: bool = False,
+    jacobian: str | None = None,
+    feasible_only: bool = False,
+) -> BruteForceResult:
+    """Criterion I by brute force: eq 98 maximised over a grid of swivel angles.
+
+    For each wrist position the grid ``-pi + k * resolution`` covers the whole
+    elbow circle. At each grid point the arm's joint angles come from
+    ``arm.inverse`` (wrist joints 0), the Jacobian from Pinocchio and the
+    objective from :func:`manipulability_projection`.
+
+    Args:
+        arm: an :class:`armposture.Arm` (its ``reference`` defines the swivel angle).
+        wrist: wrist centres, shape ``(..., 3)`` [m], base frame.
+        target: ``P_m``, shape ``(3,)`` or broadcastable to ``wrist`` [m].
+        resolution: grid step [rad]; default from ``criterion_one.toml``.
+        absolute: maximise ``|u1 . (P_m - W)|`` (the unrestricted reading of eq 98)
+            instead of the signed projection.
+        jacobian: ``"shoulder_angular_velocity"`` or ``"joint_rates"``; default from
+            ``criterion_one.toml``.
+        feasible_only: search only the swivel angles inside the joint limits
+            (``arm.feasible_swivel``); wrists with none raise ``JointLimitError``.
+
+    Returns:
+        A :class:`BruteForceResult`.
+
+    Raises:
+        UnreachableError: a wrist out of reach.
+        JointLimitError: ``feasible_only`` and no feasible swivel angle.
+    """
+    cfg = load_criterion_one() if resolution is None or jacobian is None else None
+    resolution = float(cfg.resolution if resolution is None else resolution)
+    jacobian = cfg.jacobian if jacobian is None else jacobian
+    if jacobian not in JACOBIAN_CHOICES:
+        raise InputError(f"jacobian must be one of {', '.join(JACOBIAN_CHOICES)}, "
+                         f"got {jacobian!r}.")
+    if not (0.0 < resolution <= math.pi / 4):
+        raise InputError(f"resolution must be in (0, pi/4] rad, got {resolution!r}.")
+    w = as_vectors(wrist, "wrist")
+    m = np.broadcast_to(as_vectors(target, "target"), w.shape)
+    n_grid = int(math.ceil(2.0 * math.pi / resolution - 1e-9))
+    grid = -math.pi + np.arange(n_grid) * (2.0 * math.pi / n_grid)
+    flat_w = w.reshape(-1, 3)
+    flat_m = m.reshape(-1, 3)
+    values = np.full((flat_w.shape[0], n_grid), np.nan)
+    for i, (wi, mi) in enumerate(zip(flat_w, flat_m, strict=True)):
+        qs = np.asarray(arm.inverse(np.broadcast_to(wi, (n_grid, 3)), grid))
+        mask = np.ones(n_grid, dtype=bool)
+        if feasible_only:
+            mask = _in_intervals(grid, arm.feasible_swivel(wi))
+            if not mask.any():
+                from ..exceptions import JointLimitError
+
+                raise JointLimitError(
+                    f"no swivel angle inside the joint limits for wrist {wi.tolist()} (index {i})."
+                )
+        for k in np.flatnonzero(mask):
+            values[i, k] = manipulability_projection(arm, qs[k], mi, jacobian=jacobian)[0]
+    objective = np.abs(values) if absolute else values
+    best = np.nanargmax(objective, axis=1)
+    swivel = grid[best].reshape(w.shape[:-1])
+    value = objective[np.arange(len(best)), best].reshape(w.shape[:-1])
+    return BruteForceResult(swivel, value, grid, values.reshape(w.shape[:-1] + (n_grid,)))
+
+
+def _in_intervals(grid: np.ndarray, intervals) -> np.ndarray:
+    """Mask of grid angles inside a list of ``(low, high)`` intervals [rad]."""
+    mask = np.zeros(grid.shape, dtype=bool)
+    for low, high in intervals:
+        mask |= (grid >= low) & (grid <= high)
+    return mask
+
