@@ -1,0 +1,63 @@
+"""Drawing movements: the Soechting-Terzuolo (1986) algorithm and its analysis.
+
+Orientation angles of the arm and forearm (:mod:`.angles`, conventions written
+there once), the sinusoidal model (:mod:`.sinusoids`), Fourier fundamentals
+(:mod:`.fourier`), kinematics and the 2/3 power law (:mod:`.kinematics`), the plane
+of motion (:mod:`.plane`), the simulation study of Figs 8-11 (:mod:`.simulation`,
+:mod:`.study`) and the inverse, from a requested figure to EXO-UL7 joint
+trajectories (:mod:`.inverse`).
+"""
+
+from .angles import (
+    angles_from_positions,
+    base_from_st,
+    elbow_from_angles,
+    st_from_base,
+    wrist_from_angles,
+)
+from .fourier import Fundamental, fundamental
+from .kinematics import (
+    PowerLawFit,
+    angular_velocity,
+    curvature,
+    fit_power_law,
+    tangential_velocity,
+    velocity_acceleration,
+)
+from .plane import (
+    PlaneOfMotion,
+    normal_from_plane,
+    plane_from_normal,
+    plane_of_motion,
+    primed_from_st,
+)
+from .simulation import PAPER_RANGES_DEG, RandomRanges, SimulationResult, simulate
+from .sinusoids import SinusoidParameters, orientation_angles, wrist_trajectory
+
+__all__ = [
+    "PAPER_RANGES_DEG",
+    "Fundamental",
+    "PlaneOfMotion",
+    "PowerLawFit",
+    "RandomRanges",
+    "SimulationResult",
+    "SinusoidParameters",
+    "angles_from_positions",
+    "angular_velocity",
+    "base_from_st",
+    "curvature",
+    "elbow_from_angles",
+    "fit_power_law",
+    "fundamental",
+    "normal_from_plane",
+    "orientation_angles",
+    "plane_from_normal",
+    "plane_of_motion",
+    "primed_from_st",
+    "simulate",
+    "st_from_base",
+    "tangential_velocity",
+    "velocity_acceleration",
+    "wrist_from_angles",
+    "wrist_trajectory",
+]

@@ -1,0 +1,224 @@
+"""Tangential velocity, curvature and the 2/3 power law (eqs 1-5 of the paper).
+
+For a wrist trajectory ``r(t)`` with velocity ``V`` and acceleration ``A``:
+
+* tangential velocity ``v = |V|`` [m/s];
+* curvature ``kappa = |V x A| / v^3`` [1/m] (eq 5: ``V x A = v^3 kappa b``);
+* angular velocity ``omega = v kappa = |V x A| / v^2`` [rad/s] (eq 2);
+* the power law ``omega = K kappa^(2/3)`` (eq 1), fitted as a straight line in
+  ``log omega`` against ``log kappa``.
+
+Derivatives of a closed, uniformly sampled trajectory are taken spectrally (exact
+for trigonometric polynomials, so an exact harmonic ellipse gives the exponent 2/3
+to rounding); otherwise by second-order finite differences (``numpy.gradient``).
+"""
+
+from __future__ import annotations
+
+from typing import Any, Literal, NamedTuple
+
+import numpy as np
+
+from ..exceptions import DegenerateFitError, InputError, TrajectoryError
+from ._trajectory import Closed, check_closed, check_time_values
+
+__all__ = [
+    "PowerLawFit",
+    "velocity_acceleration",
+    "tangential_velocity",
+    "curvature",
+    "angular_velocity",
+    "fit_power_law",
+]
+
+Method = Literal["auto", "spectral", "gradient"]
+
+
+class PowerLawFit(NamedTuple):
+    """The fitted power law ``omega = gain * kappa ** exponent``.
+
+    Attributes:
+        exponent: the exponent (2/3 for the law of eq 1).
+        gain: ``K`` [rad/s * m**exponent].
+    """
+
+    exponent: float
+    gain: float
+
+
+def spectral_derivatives(closed: Closed, max_harmonic: int | None) -> tuple[
+        np.ndarray, np.ndarray]:
+    """First and second time derivatives of a closed, uniformly sampled trajectory."""
+    n = closed.values.shape[0]
+    spectrum = np.fft.rfft(closed.values, axis=0)
+    k = np.fft.rfftfreq(n, d=1.0 / n)  # integer harmonics of the span
+    if max_harmonic is not None:
+        spectrum[k > max_harmonic * closed.cycles] = 0.0
+    iw = 1j * (2.0 * np.pi / closed.span) * k[:, None]
+    first = iw * spectrum
+    if n % 2 == 0:
+        first[-1] = 0.0  # the Nyquist term of an odd derivative is not real
+    vel = np.fft.irfft(first, n=n, axis=0)
+    acc = np.fft.irfft(iw * iw * spectrum, n=n, axis=0)
+    return vel, acc
+
+
+def velocity_acceleration(
+    time: Any,
+    positions: Any,
+    *,
+    method: Method = "auto",
+    max_harmonic: int | None = None,
+    cycles: int | None = None,
+) -> tuple[np.ndarray, np.ndarray]:
+    """Velocity and acceleration of a sampled trajectory.
+
+    Args:
+        time: sample times, shape ``(frames,)`` [s], strictly increasing.
+        positions: shape ``(frames, 3)`` [m], any frame.
+        method: ``"spectral"`` (closed and uniformly sampled trajectories only),
+            ``"gradient"`` (second-order finite differences), or ``"auto"`` (spectral
+            when the trajectory is closed and uniformly sampled).
+        max_harmonic: spectral only: keep harmonics up to this multiple of the
+            fundamental (a low-pass filter for recordings); None keeps all.
+        cycles: whole cycles in the recording (spectral; None estimates it).
+
+    Returns:
+        ``(velocity, acceleration)``, each of shape ``(frames, 3)`` [m/s], [m/s^2].
+
+    Raises:
+        TrajectoryError: too short, time not increasing; for ``"spectral"`` also not
+            closed or not uniformly sampled.
+    """
+    if method not in ("auto", "spectral", "gradient"):
+        raise InputError(f"method must be 'auto', 'spectral' or 'gradient', got {method!r}.")
+    t, p = check_time_values(time, positions, "positions", 3)
+    if method != "gradient":
+        try:
+            closed = check_closed(t, p, cycles=cycles)
+        except TrajectoryError:
+            if method == "spectral":
+                raise
+            closed = None
+        if closed is not None and not closed.uniform and method == "spectral":
+            raise TrajectoryError("spectral derivatives need uniform sampling; resample first "
+                                  "or use method='gradient'.")
+        if closed is not None and closed.uniform:
+            vel, acc = spectral_derivatives(closed, max_harmonic)
+            if closed.repeated_end:
+                vel, acc = np.vstack([vel, vel[:1]]), np.vstack([acc, acc[:1]])
+            return vel, acc
+    vel = np.gradient(p, t, axis=0, edge_order=2)
+    return vel, np.gradient(vel, t, axis=0, edge_order=2)
+
+
+def _speed_and_cross(time: Any, positions: Any, **kw: Any) -> tuple[np.ndarray, np.ndarray]:
+    vel, acc = velocity_acceleration(time, positions, **kw)
+    return np.linalg.norm(vel, axis=1), np.linalg.norm(np.cross(vel, acc), axis=1)
+
+
+def tangential_velocity(time: Any, positions: Any, **kwargs: Any) -> np.ndarray:
+    """Tangential velocity (speed along the path) ``v = |V|``.
+
+    Args:
+        time: shape ``(frames,)`` [s].
+        positions: shape ``(frames, 3)`` [m].
+        **kwargs: ``method``, ``max_harmonic``, ``cycles`` of
+            :func:`velocity_acceleration`.
+
+    Returns:
+        Shape ``(frames,)`` [m/s].
+    """
+    vel, _ = velocity_acceleration(time, positions, **kwargs)
+    return np.linalg.norm(vel, axis=1)
+
+
+def curvature(time: Any, positions: Any, **kwargs: Any) -> np.ndarray:
+    """Curvature ``kappa = |V x A| / |V|^3`` of the path.
+
+    Args:
+        time: shape ``(frames,)`` [s].
+        positions: shape ``(frames, 3)`` [m].
+        **kwargs: see :func:`tangential_velocity`.
+
+    Returns:
+        Shape ``(frames,)`` [1/m]; ``inf`` where the speed is zero (a cusp).
+    """
+    v, cross = _speed_and_cross(time, positions, **kwargs)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return cross / v**3
+
+
+def angular_velocity(time: Any, positions: Any, **kwargs: Any) -> np.ndarray:
+    """Angular velocity of the tangent, ``omega = v kappa = |V x A| / |V|^2``.
+
+    Args:
+        time: shape ``(frames,)`` [s].
+        positions: shape ``(frames, 3)`` [m].
+        **kwargs: see :func:`tangential_velocity`.
+
+    Returns:
+        Shape ``(frames,)`` [rad/s].
+    """
+    v, cross = _speed_and_cross(time, positions, **kwargs)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return cross / v**2
+
+
+def fit_power_law(
+    time: Any,
+    positions: Any,
+    *,
+    method: Method = "auto",
+    max_harmonic: int | None = None,
+    cycles: int | None = None,
+) -> PowerLawFit:
+    """Fit ``omega = gain * kappa ** exponent`` (eq 1) by least squares in log-log.
+
+    Samples where the law is undefined (zero speed or zero curvature: a stop or an
+    inflection point) are left out of the fit; at least half the samples must remain.
+
+    Args:
+        time: sample times, shape ``(frames,)`` [s].
+        positions: wrist positions, shape ``(frames, 3)`` [m], any frame.
+        method: derivative method, see :func:`velocity_acceleration`.
+        max_harmonic: low-pass for spectral derivatives (None keeps all harmonics).
+        cycles: whole cycles in the recording (None estimates it).
+
+    Returns:
+        ``(exponent, gain)``; gain in rad/s * m**exponent.
+
+    Raises:
+        DegenerateFitError: the curvature does not vary (a circle, a straight line)
+            or too few samples have a defined curvature.
+        TrajectoryError, NonFiniteError, ShapeError: bad input.
+
+    Example:
+        >>> import numpy as np
+        >>> t = np.linspace(0.0, 1.0, 200, endpoint=False)
+        >>> w = 2 * np.pi * t
+        >>> ellipse = np.stack([0.2 * np.cos(w), 0.1 * np.sin(w), 0 * w], axis=1)
+        >>> round(fit_power_law(t, ellipse).exponent, 9)
+        0.666666667
+    """
+    v, cross = _speed_and_cross(time, positions, method=method, max_harmonic=max_harmonic,
+                                cycles=cycles)
+    scale = np.max(cross)
+    ok = (v > 1e-12 * np.max(v)) & (cross > 1e-12 * scale) if scale > 0 else np.zeros_like(v,
+                                                                                         bool)
+    if np.count_nonzero(ok) < max(3, v.size // 2):
+        raise DegenerateFitError(
+            f"only {np.count_nonzero(ok)} of {v.size} samples have a defined, non-zero "
+            "curvature: the path is (nearly) straight or stops; no power law to fit."
+        )
+    log_k = np.log(cross[ok] / v[ok] ** 3)
+    log_w = np.log(cross[ok] / v[ok] ** 2)
+    spread = np.ptp(log_k)
+    if spread < 1e-9:
+        raise DegenerateFitError(
+            "the curvature is constant along the path (a circle): the exponent of the "
+            "power law is undetermined."
+        )
+    design = np.stack([log_k, np.ones_like(log_k)], axis=1)
+    (exponent, log_gain), *_ = np.linalg.lstsq(design, log_w, rcond=None)
+    return PowerLawFit(float(exponent), float(np.exp(log_gain)))
