@@ -1,5 +1,9 @@
-"""The ``armposture reproduce`` report: sections contributed by each study."""
+"""The ``armposture reproduce`` report: sections contributed by each study.
 
-from .section import Comparison, Progress, Section
+The runner is :func:`armposture.report.reproduce.reproduce` (imported on use: it
+pulls in the studies); the page is rendered by :mod:`armposture.report.html`.
+"""
 
-__all__ = ["Comparison", "Progress", "Section"]
+from .section import Comparison, PostureScene, Progress, Section
+
+__all__ = ["Comparison", "PostureScene", "Progress", "Section"]

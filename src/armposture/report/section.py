@@ -11,8 +11,9 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
-__all__ = ["Comparison", "Section", "Progress"]
+__all__ = ["Comparison", "Section", "Progress", "PostureScene"]
 
 #: A progress callback: called with a short message as a study advances.
 Progress = Callable[[str], None]
@@ -41,6 +42,30 @@ class Comparison:
 
 
 @dataclass
+class PostureScene:
+    """Arm postures for the report's 3D view (exported as an offline meshcat page).
+
+    Attributes:
+        title: heading of the view, for example ``"Target 12: measured and predicted"``.
+        postures: posture name to joint angles [rad], shape ``(nq,)`` for a still
+            posture or ``(frames, nq)`` for an animation. The names ``"measured"``,
+            ``"criterion_1"``, ``"criterion_2"`` and ``"combined"`` get the standard
+            colours and labels.
+        side: ``"right"`` or ``"left"``: which EXO-UL7 arm the angles are for.
+        target: the virtual target (mouth) in the base frame, shape ``(3,)`` [m], or None.
+        caption: one line saying what is shown.
+        fps: frames per second of animations [1/s].
+    """
+
+    title: str
+    postures: dict[str, Any]
+    side: str = "right"
+    target: Any = None
+    caption: str = ""
+    fps: float = 30.0
+
+
+@dataclass
 class Section:
     """A study's part of the report.
 
@@ -54,6 +79,8 @@ class Section:
         tables: CSV files written inside the report folder, caption to path.
         comparisons: reproduced numbers next to the paper's.
         metrics: every number of the study, name to value (goes into the JSON).
+        scenes: arm postures to show in 3D (optional; the report exports each one
+            as an offline meshcat page).
     """
 
     key: str
@@ -63,3 +90,4 @@ class Section:
     tables: dict[str, Path] = field(default_factory=dict)
     comparisons: list[Comparison] = field(default_factory=list)
     metrics: dict[str, float] = field(default_factory=dict)
+    scenes: list[PostureScene] = field(default_factory=list)

@@ -1,0 +1,385 @@
+"""``armposture reproduce``: run every study and write one report of the paper results.
+
+Each study package exposes ``report_section(out_dir, *, quick, progress=None)``
+(:mod:`armposture.report.section`). :func:`reproduce` calls them in turn, each in its
+own sub-folder, exports the 3D scenes of predicted postures as offline meshcat pages,
+and writes ``index.html`` (every figure, the paper comparisons) and ``metrics.json``
+(every number).
+
+A run never leaves a half-written report that looks complete: everything is built
+in a hidden sibling folder (``.<name>.building-*``), ``index.html`` is written last,
+and only a finished build is renamed into place (the previous report, if any, is
+moved aside first and then removed). An interrupted or failed run removes its build
+folder and leaves the previous report as it was. ``metrics.json`` carries
+``"complete": true`` and the page a ``<meta name="armposture-report" content="complete">``
+marker, both written only at the end.
+"""
+
+from __future__ import annotations
+
+import importlib
+import json
+import math
+import os
+import shutil
+import sys
+import tempfile
+import time
+import traceback
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import asdict, dataclass, field
+from datetime import UTC, datetime
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from ..exceptions import InputError
+from ..io_utils import atomic_write_text
+from .section import PostureScene, Section
+
+__all__ = ["STUDIES", "MARKER_FILE", "StudyOutcome", "Report", "reproduce"]
+
+#: The studies, in report order: key to module exposing ``report_section``.
+STUDIES: dict[str, str] = {
+    "reaching": "armposture.reaching",
+    "criteria": "armposture.criteria",
+    "drawing": "armposture.drawing",
+    "wrist": "armposture.wrist",
+}
+
+#: File in a finished report folder that marks it as an armposture report (so that a
+#: later run may replace it; other non-empty folders are never overwritten).
+MARKER_FILE = ".armposture-report"
+
+SectionFunction = Callable[..., Section]
+
+
+@dataclass
+class StudyOutcome:
+    """What happened to one study.
+
+    Attributes:
+        key: study key (``"reaching"``).
+        status: ``"ok"``, ``"not available"`` (module or ``report_section`` missing)
+            or ``"failed"`` (it raised; ``error`` has the message).
+        seconds: wall time [s].
+        section: the section returned, when ``status == "ok"``.
+        error: why it is not available or how it failed.
+        scene_files: offline meshcat pages written for its scenes (report-relative).
+    """
+
+    key: str
+    status: str
+    seconds: float = 0.0
+    section: Section | None = None
+    error: str = ""
+    scene_files: list[tuple[str, str]] = field(default_factory=list)
+
+
+@dataclass
+class Report:
+    """A finished report.
+
+    Attributes:
+        out_dir: the report folder.
+        index: ``out_dir / "index.html"``.
+        metrics_file: ``out_dir / "metrics.json"``.
+        outcomes: one per study, in report order.
+        seconds: wall time of the whole run [s].
+    """
+
+    out_dir: Path
+    index: Path
+    metrics_file: Path
+    outcomes: list[StudyOutcome]
+    seconds: float
+
+    @property
+    def ok(self) -> bool:
+        """True when no available study failed."""
+        return all(o.status != "failed" for o in self.outcomes)
+
+
+def _resolve(target: str | SectionFunction) -> SectionFunction:
+    """The ``report_section`` function of a module name (or the callable itself)."""
+    if callable(target):
+        return target
+    module = importlib.import_module(target)
+    return module.report_section
+
+
+def _jsonable(value: Any) -> Any:
+    """Numbers and containers as JSON values; NaN and infinity become None."""
+    if isinstance(value, dict):
+        return {str(k): _jsonable(v) for k, v in value.items()}
+    if isinstance(value, list | tuple):
+        return [_jsonable(v) for v in value]
+    if isinstance(value, np.ndarray):
+        return _jsonable(value.tolist())
+    if isinstance(value, np.generic):
+        value = value.item()
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    if isinstance(value, Path):
+        return value.as_posix()
+    if value is None or isinstance(value, bool | int | float | str):
+        return value
+    return str(value)
+
+
+def _relative(path: Path, build: Path, study_dir: Path) -> Path:
+    """A section's file path relative to the build folder (relative paths are the study's)."""
+    path = Path(path)
+    if not path.is_absolute():
+        candidate = study_dir / path
+        path = candidate if candidate.exists() else build / path
+    return path.resolve().relative_to(build.resolve())
+
+
+def _check_section(section: Any, key: str) -> Section:
+    if not isinstance(section, Section):
+        raise TypeError(f"{key}.report_section returned {type(section).__name__}, not Section")
+    return section
+
+
+def _export_scene(scene: PostureScene, path: Path) -> None:
+    """Write an offline meshcat page of a scene's postures."""
+    from .. import load_exo_ul7
+    from ..viz import ArmViewer
+
+    viewer = ArmViewer(load_exo_ul7(scene.side), serve=False)
+    still = {k: np.asarray(v, float) for k, v in scene.postures.items()}
+    moving = {k: v for k, v in still.items() if v.ndim == 2}
+    for name, q in still.items():
+        if q.ndim == 1:
+            viewer.add_posture(name, q, elbow_circle=True, swivel=True)
+    if scene.target is not None:
+        viewer.add_target(np.asarray(scene.target, float))
+    if moving:
+        viewer.animate(moving, fps=scene.fps, repetitions=1000)
+    viewer.save_html(path, title=scene.title, caption=scene.caption)
+
+
+def _default_scene() -> PostureScene:
+    """The scene shown when no study supplies one: EXO-UL7 postures from its inverse.
+
+    Criterion I and II predictions come from the studies; this stand-in shows the
+    arm's redundancy for one wrist position: the lowest elbow (phi = 0) and the elbow
+    raised laterally by 30 and 60 degrees.
+    """
+    from .. import load_exo_ul7
+
+    arm = load_exo_ul7("right")
+    reach = 0.8 * (arm.upper_arm_length + arm.forearm_length)
+    wrist = np.array([0.15, 0.55, -0.35])
+    wrist = reach * wrist / np.linalg.norm(wrist)
+    postures = {f"swivel {deg:+d} deg": arm.inverse(wrist, math.radians(deg))
+                for deg in (0, -30, -60)}
+    return PostureScene(
+        title="EXO-UL7 right arm: one wrist position, three swivel angles",
+        postures={k: np.asarray(v, float) for k, v in postures.items()},
+        caption="no study supplied predicted postures; the elbow circle and swivel "
+        "angles of the arm's inverse kinematics are shown instead",
+    )
+
+
+def _prepare_destination(out: Path) -> None:
+    """Refuse to replace a non-empty folder that is not an armposture report."""
+    if out.exists():
+        if not out.is_dir():
+            raise InputError(f"report destination {out} exists and is not a folder")
+        if any(out.iterdir()) and not (out / MARKER_FILE).exists():
+            raise InputError(
+                f"report destination {out} is a non-empty folder that is not an armposture "
+                "report; choose another -o DIR or empty it"
+            )
+
+
+def _swap_into_place(build: Path, out: Path) -> None:
+    """Rename the finished build to ``out``, replacing a previous report."""
+    old = None
+    if out.exists():
+        old = Path(tempfile.mkdtemp(prefix=f".{out.name}.old-", dir=out.parent))
+        os.replace(out, old / "report")
+    os.replace(build, out)
+    if old is not None:
+        shutil.rmtree(old, ignore_errors=True)
+
+
+def reproduce(
+    out_dir: str | os.PathLike[str],
+    *,
+    quick: bool = False,
+    studies: Mapping[str, str | SectionFunction] | None = None,
+    only: Sequence[str] | None = None,
+    show_progress: bool = True,
+    scenes: bool = True,
+    command: str = "",
+) -> Report:
+    """Run the studies and write the report into ``out_dir``.
+
+    Args:
+        out_dir: report folder (created; a previous report there is replaced, any other
+            non-empty folder is refused).
+        quick: run every study small (the whole run in well under a minute).
+        studies: key to module name (or ``report_section`` callable); default
+            :data:`STUDIES`.
+        only: run only these keys (the others are listed as skipped).
+        show_progress: draw tqdm progress bars on standard error.
+        scenes: export the 3D scenes (offline meshcat pages).
+        command: the command line, shown in the report.
+
+    Returns:
+        The finished :class:`Report`.
+
+    Raises:
+        InputError: ``out_dir`` is a non-empty folder that is not a report, or
+            ``only`` names an unknown study.
+        KeyboardInterrupt: the run was interrupted (nothing is left behind).
+    """
+    from tqdm.auto import tqdm
+
+    from . import html
+
+    studies = dict(STUDIES if studies is None else studies)
+    if only:
+        unknown = sorted(set(only) - set(studies))
+        if unknown:
+            raise InputError(f"unknown studies {unknown}; choose from {sorted(studies)}")
+    out = Path(out_dir).resolve()
+    out.parent.mkdir(parents=True, exist_ok=True)
+    _prepare_destination(out)
+    started = time.perf_counter()
+    started_at = datetime.now(UTC)
+    build = Path(tempfile.mkdtemp(prefix=f".{out.name}.building-", dir=out.parent))
+    build.chmod(0o777 & ~_umask())  # mkdtemp makes it private; a report is a normal folder
+    finished = False
+    try:
+        outcomes: list[StudyOutcome] = []
+        bar = tqdm(total=len(studies) + 1, desc="armposture reproduce", unit="step",
+                   file=sys.stderr, disable=not show_progress, dynamic_ncols=True)
+        with bar:
+            for key, target in studies.items():
+                bar.set_description(f"{key}")
+                if only and key not in only:
+                    outcomes.append(StudyOutcome(key, "skipped", error="not selected (--only)"))
+                    bar.update()
+                    continue
+                outcomes.append(_run_study(key, target, build, quick, bar))
+                bar.update()
+            bar.set_description("3D scenes and page")
+            if scenes:
+                _export_scenes(outcomes, build)
+            elapsed = time.perf_counter() - started
+            meta = {
+                "armposture_version": _version(),
+                "quick": bool(quick),
+                "command": command,
+                "started_utc": started_at.isoformat(timespec="seconds"),
+                "seconds": round(elapsed, 2),
+            }
+            metrics = _metrics(outcomes, meta)
+            atomic_write_text(build / "metrics.json",
+                              json.dumps(metrics, indent=2, allow_nan=False) + "\n")
+            atomic_write_text(build / MARKER_FILE, "armposture report\n")
+            # Written last: a folder with index.html is a finished report.
+            atomic_write_text(build / "index.html", html.render_report(outcomes, meta, root=build))
+            bar.update()
+        _make_readable(build)
+        _swap_into_place(build, out)
+        finished = True
+    finally:
+        if not finished:
+            shutil.rmtree(build, ignore_errors=True)
+    return Report(out, out / "index.html", out / "metrics.json", outcomes,
+                  time.perf_counter() - started)
+
+
+def _run_study(key: str, target, build: Path, quick: bool, bar) -> StudyOutcome:
+    """Run one study's ``report_section``; a missing study is "not available"."""
+    t0 = time.perf_counter()
+    try:
+        func = _resolve(target)
+    except (ImportError, AttributeError) as exc:
+        return StudyOutcome(key, "not available", error=f"{type(exc).__name__}: {exc}")
+    study_dir = build / key
+    study_dir.mkdir(parents=True, exist_ok=True)
+
+    def progress(message: str) -> None:
+        bar.set_description(f"{key}: {message}"[:60])
+        bar.refresh()
+
+    try:
+        section = _check_section(func(study_dir, quick=quick, progress=progress), key)
+        section.figures = [(_relative(p, build, study_dir), c) for p, c in section.figures]
+        section.tables = {c: _relative(p, build, study_dir) for c, p in section.tables.items()}
+    except Exception as exc:  # a study's bug is reported, the others still run
+        detail = "".join(traceback.format_exception_only(type(exc), exc)).strip()
+        tb = traceback.format_exc(limit=-3)
+        return StudyOutcome(key, "failed", time.perf_counter() - t0,
+                            error=f"{detail}\n{tb}")
+    return StudyOutcome(key, "ok", time.perf_counter() - t0, section=section)
+
+
+def _export_scenes(outcomes: list[StudyOutcome], build: Path) -> None:
+    scenes_dir = build / "scenes"
+    supplied = [(o, s) for o in outcomes if o.section for s in o.section.scenes]
+    if not supplied:
+        holder = StudyOutcome("scene", "ok")
+        try:
+            supplied = [(holder, _default_scene())]
+        except (ImportError, AttributeError) as exc:  # no arm model in this installation
+            holder.status = "not available"
+            holder.error = f"no scene could be made: {type(exc).__name__}: {exc}"
+        except Exception as exc:  # noqa: BLE001 - a bug: shown in the report
+            holder.status = "failed"
+            holder.error = f"no scene could be made: {type(exc).__name__}: {exc}"
+        outcomes.append(holder)
+        holder.section = Section("scene", "3D view of postures",
+                                 "Offline meshcat view (no study supplied postures).")
+    for i, (outcome, scene) in enumerate(supplied):
+        path = scenes_dir / f"{outcome.key}_{i}.html"
+        try:
+            _export_scene(scene, path)
+        except Exception as exc:  # noqa: BLE001 - a scene's failure must not hide the report
+            outcome.error += f"\nscene {scene.title!r} not exported: {type(exc).__name__}: {exc}"
+            continue
+        outcome.scene_files.append((path.relative_to(build).as_posix(), scene.title))
+
+
+def _make_readable(folder: Path) -> None:
+    """Give the report's files the permissions of normal files (temporary files are 0600)."""
+    mask = _umask()
+    for path in folder.rglob("*"):
+        path.chmod((0o777 if path.is_dir() else 0o666) & ~mask)
+
+
+def _umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
+
+
+def _version() -> str:
+    from .. import __version__
+
+    return __version__
+
+
+def _metrics(outcomes: list[StudyOutcome], meta: dict) -> dict:
+    studies = {}
+    for o in outcomes:
+        entry: dict[str, Any] = {"status": o.status, "seconds": round(o.seconds, 3)}
+        if o.error:
+            entry["error"] = o.error.splitlines()[0]
+        if o.section is not None:
+            entry["metrics"] = _jsonable(dict(o.section.metrics))
+            entry["comparisons"] = [_jsonable(asdict(c)) for c in o.section.comparisons]
+            entry["figures"] = [p.as_posix() for p, _ in o.section.figures]
+            entry["tables"] = {c: p.as_posix() for c, p in o.section.tables.items()}
+        if o.scene_files:
+            entry["scenes"] = [p for p, _ in o.scene_files]
+        studies[o.key] = entry
+    return {**_jsonable(meta), "studies": studies, "complete": True}
+
