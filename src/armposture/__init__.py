@@ -8,6 +8,7 @@ and in :mod:`armposture.conventions`.
 
 from __future__ import annotations
 
+from .arm import Arm, IKSolutions, load_arm, load_exo_ul7
 from .exceptions import (
     ArmPostureError,
     ConfigError,
@@ -31,6 +32,10 @@ __version__ = "0.1.0"
 
 __all__ = [
     "__version__",
+    "Arm",
+    "IKSolutions",
+    "load_arm",
+    "load_exo_ul7",
     "DEFAULT_REFERENCE",
     "elbow_circle",
     "elbow_position",
