@@ -151,15 +151,13 @@ def _make_bridge(host: str = LOOPBACK):
 
 
 def main() -> None:
-    """Serve until terminated; print the two addresses first."""
+    """Serve until terminated (SIGTERM's default action ends it); print the addresses first."""
     import asyncio
-    import signal
 
     asyncio.set_event_loop(asyncio.new_event_loop())
     bridge = _make_bridge()
     print(f"zmq_url={bridge.zmq_url}", flush=True)
     print(f"web_url={bridge.web_url}", flush=True)
-    signal.signal(signal.SIGTERM, lambda *_: bridge.ioloop.add_callback_from_signal(bridge.ioloop.stop))
     with contextlib.suppress(KeyboardInterrupt):
         bridge.run()
 
