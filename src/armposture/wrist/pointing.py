@@ -27,9 +27,9 @@ from ..exceptions import InputError, SingularConfigurationError
 from .rotations import (
     check_matrix,
     check_quat_wxyz,
+    matrix_from_quat_wxyz,
     mean_quat_wxyz,
     quat_wxyz_from_matrix,
-    matrix_from_quat_wxyz,
 )
 
 __all__ = [

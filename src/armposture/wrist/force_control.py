@@ -1,0 +1,306 @@
+"""Direct force control of the InMotion3 PS axis (paper 001, eqs 2-5) in closed loop.
+
+Sign convention. Eq 1 reads ``B q'' + b q' + g(q) + J^T F_int = tau``: ``F_int``
+(and the sensor's ``F_sens`` in eq 2) is the wrench of the robot **on the user**.
+Here every torque is expressed as the user's torque on the PS axis,
+``tau_user = -(J^T F_sens)_PS`` (positive accelerates ``q_PS``), which is what
+the load cell measures through eq 6 up to the sign of the sensor frame; Table I
+reports magnitudes. In these terms eq 5 with ``F_d = 0`` is::
+
+    tau_motor = b_hat q' + g_hat sin q + (B_hat K_P - 1) tau_user
+
+and the closed loop with the PS dynamics ``B q'' + b q' + g sin q = tau_motor +
+tau_user`` gives::
+
+    tau_user = B/(B_hat K_P) q'' + (b - b_hat)/(B_hat K_P) q' + (g - g_hat)/(B_hat K_P) sin q
+
+so with perfect estimates the user feels a free body of inertia ``M = 1/K_P``
+(eq 3): 0.004 kg m^2 for ``K_P = 250 kg^-1 m^-2``, -67 % of ``B_PS = 0.012``
+(the paper measured 0.0037, -70 %; ``B_hat`` 8 % above ``B`` would give it). An
+overestimated friction (``b_hat > b``) gives the negative perceived friction the
+paper reports (-0.002 N m s/rad).
+
+Conditions of Table I: MO (motors off, ``tau_motor = 0``), GC (gravity
+compensation only, ``tau_motor = g_hat sin q``), FC1-FC4 (eq 5 with
+``K_P = 150, 200, 250, 300``).
+
+The closed-loop simulation (:func:`simulate_ps_axis`) integrates the PS axis
+with a semi-implicit Euler step at ``control_rate * substeps`` (2 kHz), the
+controller sampling the load cell and the encoder at ``control_rate`` (200 Hz,
+as the robot) and applying its torque with a zero-order hold after
+``delay_steps`` samples. The user is an impedance that tracks a planned PS
+trajectory (:class:`HumanImpedance`); its torque is what the load cell measures.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from .._validation import as_array
+from ..exceptions import InputError, TrajectoryError
+from .inmotion3 import PAPER_PS_AXIS, PSAxisParameters
+
+__all__ = [
+    "Condition",
+    "MO",
+    "GC",
+    "FC1",
+    "FC2",
+    "FC3",
+    "FC4",
+    "TABLE_I_CONDITIONS",
+    "HumanImpedance",
+    "PSSimulation",
+    "control_torque",
+    "perceived_dynamics",
+    "perceived_inertia_theory",
+    "simulate_ps_axis",
+]
+
+
+@dataclass(frozen=True)
+class Condition:
+    """A control condition of Table I.
+
+    Attributes:
+        name: ``"MO"``, ``"GC"``, ``"FC1"``...
+        gravity_compensation: whether the motor adds ``g_hat sin q``.
+        force_gain: ``K_P`` of eq 5 [1/(kg m^2)], or None without force control.
+    """
+
+    name: str
+    gravity_compensation: bool
+    force_gain: float | None = None
+
+    def __post_init__(self) -> None:
+        if self.force_gain is not None and not self.force_gain > 0:
+            raise InputError(f"force_gain K_P must be positive, got {self.force_gain}.")
+
+
+MO = Condition("MO", gravity_compensation=False)
+GC = Condition("GC", gravity_compensation=True)
+FC1 = Condition("FC1", True, 150.0)
+FC2 = Condition("FC2", True, 200.0)
+FC3 = Condition("FC3", True, 250.0)
+FC4 = Condition("FC4", True, 300.0)
+#: The six rows of Table I of paper 001.
+TABLE_I_CONDITIONS: tuple[Condition, ...] = (MO, GC, FC1, FC2, FC3, FC4)
+
+
+def control_torque(
+    condition: Condition,
+    q,
+    qd,
+    tau_user_measured,
+    estimates: PSAxisParameters = PAPER_PS_AXIS,
+) -> np.ndarray:
+    """PS motor torque of a condition (eq 5 for force control) [N m].
+
+    Args:
+        condition: MO, GC or FC.
+        q: measured PS angle [rad], shape ``(...)``.
+        qd: measured PS velocity [rad/s], shape ``(...)``.
+        tau_user_measured: user's torque on the PS axis from the load cell
+            (eq 6) [N m], shape ``(...)``.
+        estimates: ``B_hat, b_hat, g_hat`` used by the controller.
+
+    Returns:
+        Motor torque [N m], broadcast shape.
+    """
+    q, qd, tau = np.asarray(q, float), np.asarray(qd, float), np.asarray(tau_user_measured, float)
+    out = np.zeros(np.broadcast_shapes(q.shape, qd.shape, tau.shape))
+    if condition.gravity_compensation:
+        out = out + estimates.gravity * np.sin(q)
+    if condition.force_gain is not None:
+        out = out + estimates.damping * qd + (estimates.inertia * condition.force_gain - 1.0) * tau
+    return out
+
+
+def perceived_dynamics(
+    condition: Condition,
+    robot: PSAxisParameters = PAPER_PS_AXIS,
+    estimates: PSAxisParameters = PAPER_PS_AXIS,
+) -> PSAxisParameters:
+    """Continuous-time dynamics the user feels on the PS axis under a condition.
+
+    ``tau_user = B' q'' + b' q' + g' sin q`` with (MO) ``B, b, g``; (GC)
+    ``B, b, g - g_hat``; (FC) ``(B, b - b_hat, g - g_hat) / (B_hat K_P)``.
+
+    Args:
+        condition: MO, GC or FC.
+        robot: the true PS dynamics.
+        estimates: the controller's estimates.
+
+    Returns:
+        The perceived ``PSAxisParameters``.
+    """
+    if condition.force_gain is None:
+        g = robot.gravity - (estimates.gravity if condition.gravity_compensation else 0.0)
+        return replace(robot, gravity=g)
+    k = estimates.inertia * condition.force_gain
+    return PSAxisParameters(
+        inertia=robot.inertia / k,
+        damping=(robot.damping - estimates.damping) / k,
+        gravity=(robot.gravity - estimates.gravity) / k,
+    )
+
+
+def perceived_inertia_theory(
+    force_gain: float, robot_inertia: float = 0.012, estimated_inertia: float | None = None
+) -> float:
+    """Eq 3: perceived inertia ``B / (B_hat K_P)`` [kg m^2] (``1/K_P`` if ``B_hat = B``).
+
+    Args:
+        force_gain: ``K_P`` [1/(kg m^2)].
+        robot_inertia: true ``B_PS`` [kg m^2].
+        estimated_inertia: ``B_hat`` [kg m^2] (default: the true value).
+
+    Returns:
+        Perceived inertia [kg m^2].
+    """
+    b_hat = robot_inertia if estimated_inertia is None else estimated_inertia
+    return robot_inertia / (b_hat * force_gain)
+
+
+@dataclass(frozen=True)
+class HumanImpedance:
+    """The user as an impedance tracking a planned PS trajectory.
+
+    ``tau_user = K (q_plan - q) + D (q_plan' - q')``.
+
+    Attributes:
+        stiffness: ``K`` [N m/rad].
+        damping: ``D`` [N m s/rad].
+    """
+
+    stiffness: float = 30.0
+    damping: float = 1.0
+
+
+@dataclass(frozen=True)
+class PSSimulation:
+    """Samples at the control rate of a closed-loop PS simulation.
+
+    Attributes:
+        t: time [s], shape ``(n,)``.
+        q: PS angle [rad], shape ``(..., n)`` (true; the encoder adds noise).
+        q_measured: encoder reading [rad], shape ``(..., n)``.
+        qd: PS velocity [rad/s], shape ``(..., n)``.
+        qdd: PS acceleration [rad/s^2], shape ``(..., n)``.
+        tau_user: user's torque on the PS axis [N m], shape ``(..., n)``.
+        tau_sensed: load-cell reading of it (noise, bias) [N m], ``(..., n)``.
+        tau_motor: motor torque [N m], shape ``(..., n)``.
+    """
+
+    t: np.ndarray
+    q: np.ndarray
+    q_measured: np.ndarray
+    qd: np.ndarray
+    qdd: np.ndarray
+    tau_user: np.ndarray
+    tau_sensed: np.ndarray
+    tau_motor: np.ndarray
+
+
+def simulate_ps_axis(
+    q_plan,
+    condition: Condition,
+    *,
+    control_rate: float = 200.0,
+    robot: PSAxisParameters = PAPER_PS_AXIS,
+    estimates: PSAxisParameters = PAPER_PS_AXIS,
+    human: HumanImpedance | None = None,
+    substeps: int = 10,
+    delay_steps: int = 1,
+    sensor_noise: float = 0.0,
+    sensor_bias=0.0,
+    encoder_noise: float = 0.0,
+    rng: np.random.Generator | None = None,
+) -> PSSimulation:
+    """Closed-loop simulation of the PS axis with a user and a controller.
+
+    Args:
+        q_plan: the user's planned PS trajectory sampled at ``control_rate``
+            [rad], shape ``(..., n)`` (leading axes are simulated together).
+        condition: MO, GC or FC (Table I).
+        control_rate: controller and sensor rate [Hz] (200 on the InMotion3).
+        robot: true PS dynamics.
+        estimates: controller's estimates (eq 2 hats).
+        human: the user's impedance (default :class:`HumanImpedance`).
+        substeps: integration steps per control period.
+        delay_steps: control periods between a measurement and its torque.
+        sensor_noise: SD of the load-cell torque noise [N m].
+        sensor_bias: load-cell torque offset [N m], scalar or shape ``(...)``.
+        encoder_noise: SD of the encoder noise [rad].
+        rng: generator for the noise (required if any noise is non-zero).
+
+    Returns:
+        A :class:`PSSimulation`.
+
+    Raises:
+        TrajectoryError: if the plan has fewer than 3 samples.
+    """
+    plan = as_array(q_plan, "q_plan")
+    if plan.ndim == 0 or plan.shape[-1] < 3:
+        raise TrajectoryError(f"q_plan needs at least 3 samples, got shape {plan.shape}.")
+    if (sensor_noise or encoder_noise) and rng is None:
+        raise InputError("pass rng=numpy.random.default_rng(seed) when noise is non-zero.")
+    human = human or HumanImpedance()
+    n = plan.shape[-1]
+    dt_c = 1.0 / control_rate
+    dt = dt_c / substeps
+    t = np.arange(n) * dt_c
+    t_fine = np.arange((n - 1) * substeps + 1) * dt
+    flat = plan.reshape(-1, n)
+    m = flat.shape[0]
+    plan_fine = np.stack([np.interp(t_fine, t, row) for row in flat])
+    plan_vel = np.gradient(plan_fine, dt, axis=-1)
+    bias = np.broadcast_to(np.asarray(sensor_bias, float), plan.shape[:-1]).reshape(m)
+    enc = rng.normal(0.0, encoder_noise, (m, n)) if encoder_noise else np.zeros((m, n))
+    sen = rng.normal(0.0, sensor_noise, (m, n)) if sensor_noise else np.zeros((m, n))
+
+    q = plan_fine[:, 0].copy()
+    qd = np.zeros(m)
+    out = {k: np.zeros((m, n)) for k in ("q", "qm", "qd", "qdd", "tu", "ts", "tm")}
+    pending = [np.zeros(m) for _ in range(max(delay_steps, 0))]
+    tau_m = np.zeros(m)
+    q_prev_meas = q + enc[:, 0]
+    for k in range(n):
+        j = k * substeps
+        tau_u = human.stiffness * (plan_fine[:, j] - q) + human.damping * (plan_vel[:, j] - qd)
+        q_meas = q + enc[:, k]
+        qd_meas = (q_meas - q_prev_meas) / dt_c if k else np.zeros(m)
+        q_prev_meas = q_meas
+        tau_meas = tau_u + sen[:, k] + bias
+        command = control_torque(condition, q_meas, qd_meas, tau_meas, estimates)
+        if pending:
+            pending.append(command)
+            tau_m = pending.pop(0)
+        else:
+            tau_m = command
+        qdd = (tau_m + tau_u - robot.damping * qd - robot.gravity * np.sin(q)) / robot.inertia
+        out["q"][:, k], out["qm"][:, k], out["qd"][:, k], out["qdd"][:, k] = q, q_meas, qd, qdd
+        out["tu"][:, k], out["ts"][:, k], out["tm"][:, k] = tau_u, tau_meas, tau_m
+        if k == n - 1:
+            break
+        for s in range(substeps):
+            js = j + s
+            tau_u = human.stiffness * (plan_fine[:, js] - q) + human.damping * (
+                plan_vel[:, js] - qd
+            )
+            acc = (tau_m + tau_u - robot.damping * qd - robot.gravity * np.sin(q)) / robot.inertia
+            qd = qd + acc * dt
+            q = q + qd * dt
+    shape = plan.shape
+    return PSSimulation(
+        t=t,
+        q=out["q"].reshape(shape),
+        q_measured=out["qm"].reshape(shape),
+        qd=out["qd"].reshape(shape),
+        qdd=out["qdd"].reshape(shape),
+        tau_user=out["tu"].reshape(shape),
+        tau_sensed=out["ts"].reshape(shape),
+        tau_motor=out["tm"].reshape(shape),
+    )

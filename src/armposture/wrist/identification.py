@@ -1,0 +1,362 @@
+"""Identification of the PS-axis dynamics of the InMotion3 (paper 001, eqs 6-7).
+
+Two procedures, run on simulated tests with noise:
+
+* **Gravity** (section III-B): the PS axis is held by a PD position loop at 10
+  angles from -0.6 to +0.6 rad; the holding torque is regressed on
+  ``sin(q_PS)``: ``tau = g_PS sin(q) + c``. The steady state of the PD-held axis
+  is solved exactly; each hold's recorded torque carries a random scatter (SD
+  0.05 N m: R^2 about 0.995, Fig 6 reports 0.98) and a stiction offset.
+* **Inertia and friction** (section III-C, eq 7): with gravity compensated the
+  user back-drives the axis with rapid oscillations; the load-cell torque is
+  regressed on velocity and acceleration:
+  ``tau_sens = tau_0 + b_PS q' + B_PS q''``.
+
+Signal processing: the encoder angle and the load-cell torque go through the
+same zero-phase low-pass filter (Butterworth, ``filtfilt``) and the derivatives
+of the filtered angle are central differences. Filtering both sides of the
+linear relation with the same filter keeps the regression unbiased (a
+Savitzky-Golay derivative and a Savitzky-Golay smoothing are different filters
+and bias ``B`` by several percent).
+
+Controller latency: the gravity compensation ``g_hat sin q`` is computed from a
+sample and held (zero-order hold) for ``delay_steps`` + 1/2 periods on average,
+which adds ``g_hat * latency`` of apparent viscous friction (0.017 N m s/rad at
+200 Hz with one sample of delay, 31 % of ``b_PS``). Paper 001 does not mention
+it; :func:`fit_inertia_friction` reports the raw regression and
+:func:`identify_ps_axis` subtracts this known term (``latency_damping``).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .._validation import as_array
+from ..exceptions import DegenerateFitError, ShapeError
+from .force_control import GC, Condition, HumanImpedance, simulate_ps_axis
+from .inmotion3 import PAPER_PS_AXIS, PSAxisParameters
+
+__all__ = [
+    "GravityFit",
+    "InertiaFrictionFit",
+    "PSIdentification",
+    "fit_gravity",
+    "fit_inertia_friction",
+    "filtered_derivatives",
+    "simulate_static_test",
+    "backdriving_plan",
+    "simulate_backdriven_test",
+    "latency_damping",
+    "identify_ps_axis",
+]
+
+
+@dataclass(frozen=True)
+class GravityFit:
+    """``tau = g sin(q) + offset`` (Fig 6).
+
+    Attributes:
+        gravity: slope ``g_PS`` [N m].
+        offset: intercept [N m].
+        r2: coefficient of determination.
+    """
+
+    gravity: float
+    offset: float
+    r2: float
+
+
+@dataclass(frozen=True)
+class InertiaFrictionFit:
+    """Eq 7: ``tau = tau_0 + b q' + B q''``.
+
+    Attributes:
+        offset: ``tau_0`` [N m].
+        damping: ``b_PS`` [N m s/rad].
+        inertia: ``B_PS`` [kg m^2].
+        r2: coefficient of determination.
+    """
+
+    offset: float
+    damping: float
+    inertia: float
+    r2: float
+
+
+def _ols(A: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, float]:
+    if A.shape[0] <= A.shape[1]:
+        raise DegenerateFitError(f"regression needs more than {A.shape[1]} samples, got {len(y)}.")
+    if np.linalg.matrix_rank(A) < A.shape[1]:
+        raise DegenerateFitError("regressors are collinear (no excitation); the fit is undefined.")
+    coef, *_ = np.linalg.lstsq(A, y, rcond=None)
+    res = y - A @ coef
+    ss = np.sum((y - y.mean()) ** 2)
+    return coef, float(1.0 - np.sum(res**2) / ss) if ss > 0 else float("nan")
+
+
+def fit_gravity(q_static, tau_static) -> GravityFit:
+    """Linear regression of holding torque on ``sin(q)`` (section III-B).
+
+    Args:
+        q_static: held PS angles [rad], shape ``(n,)``.
+        tau_static: holding torques [N m], shape ``(n,)``.
+
+    Returns:
+        A :class:`GravityFit`.
+    """
+    q = as_array(q_static, "q_static").ravel()
+    tau = as_array(tau_static, "tau_static").ravel()
+    if q.shape != tau.shape:
+        raise ShapeError(f"q_static {q.shape} and tau_static {tau.shape} differ.")
+    coef, r2 = _ols(np.c_[np.sin(q), np.ones_like(q)], tau)
+    return GravityFit(gravity=float(coef[0]), offset=float(coef[1]), r2=r2)
+
+
+def fit_inertia_friction(tau, qd, qdd) -> InertiaFrictionFit:
+    """Multivariable regression of eq 7: ``tau = tau_0 + b qd + B qdd``.
+
+    Args:
+        tau: load-cell torque on the PS axis (eq 6) [N m], shape ``(n,)``.
+        qd: PS velocity [rad/s], shape ``(n,)``.
+        qdd: PS acceleration [rad/s^2], shape ``(n,)``.
+
+    Returns:
+        An :class:`InertiaFrictionFit`.
+    """
+    tau = as_array(tau, "tau").ravel()
+    qd = as_array(qd, "qd").ravel()
+    qdd = as_array(qdd, "qdd").ravel()
+    if not tau.shape == qd.shape == qdd.shape:
+        raise ShapeError(f"tau {tau.shape}, qd {qd.shape} and qdd {qdd.shape} must match.")
+    coef, r2 = _ols(np.c_[np.ones_like(qd), qd, qdd], tau)
+    return InertiaFrictionFit(float(coef[0]), float(coef[1]), float(coef[2]), r2)
+
+
+def filtered_derivatives(
+    q, tau, rate: float, *, cutoff: float = 8.0, order: int = 4
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Zero-phase low-pass of angle and torque, derivatives by central differences.
+
+    Args:
+        q: angle samples [rad], shape ``(..., n)``.
+        tau: torque samples [N m], shape ``(..., n)``.
+        rate: sampling rate [Hz].
+        cutoff: low-pass cut-off [Hz].
+        order: Butterworth order (applied forwards and backwards).
+
+    Returns:
+        ``(q_f, qd, qdd, tau_f)``, each shape ``(..., n)``.
+    """
+    from scipy.signal import butter, filtfilt
+
+    b, a = butter(order, cutoff / (rate / 2.0))
+    q_f = filtfilt(b, a, as_array(q, "q"), axis=-1)
+    tau_f = filtfilt(b, a, as_array(tau, "tau"), axis=-1)
+    qd = np.gradient(q_f, 1.0 / rate, axis=-1)
+    qdd = np.gradient(qd, 1.0 / rate, axis=-1)
+    return q_f, qd, qdd, tau_f
+
+
+def simulate_static_test(
+    rng: np.random.Generator,
+    *,
+    robot: PSAxisParameters = PAPER_PS_AXIS,
+    positions=None,
+    pd_stiffness: float = 40.0,
+    torque_scatter: float = 0.05,
+    static_friction: float = 0.05,
+    encoder_noise: float = 1e-4,
+) -> tuple[np.ndarray, np.ndarray]:
+    """One gravity test: PD-held angles and recorded holding torques.
+
+    Args:
+        rng: random generator.
+        robot: true PS dynamics.
+        positions: commanded angles [rad] (default 10 from -0.6 to 0.6).
+        pd_stiffness: proportional gain of the position loop [N m/rad].
+        torque_scatter: SD of each hold's recorded torque [N m].
+        static_friction: constant offset of the holds (all approached from
+            below, so stiction adds the same sign) [N m]; it goes into the
+            intercept, not the slope.
+        encoder_noise: SD of the recorded angle [rad].
+
+    Returns:
+        ``(q_measured, tau_measured)``, each shape ``(n_positions,)``.
+    """
+    q_ref = np.linspace(-0.6, 0.6, 10) if positions is None else as_array(positions, "positions")
+    q = q_ref.copy()
+    for _ in range(50):  # Newton on pd (q_ref - q) = g sin q
+        f = pd_stiffness * (q_ref - q) - robot.gravity * np.sin(q)
+        q = q + f / (pd_stiffness + robot.gravity * np.cos(q))
+    tau = pd_stiffness * (q_ref - q) + static_friction
+    return (
+        q + rng.normal(0.0, encoder_noise, q.shape),
+        tau + rng.normal(0.0, torque_scatter, q.shape),
+    )
+
+
+def backdriving_plan(rng: np.random.Generator, duration: float, rate: float) -> np.ndarray:
+    """Rapid oscillations a person imposes by hand: a random multi-sine, 0.8-3 Hz.
+
+    Args:
+        rng: random generator (amplitudes, frequencies, phases).
+        duration: [s].
+        rate: sampling rate [Hz].
+
+    Returns:
+        Planned PS angle [rad], shape ``(n,)``, starting and ending at rest.
+    """
+    t = np.arange(0.0, duration, 1.0 / rate)
+    freqs = rng.uniform(0.8, 3.0, 3)
+    amps = rng.uniform(0.08, 0.2, 3)
+    phases = rng.uniform(0, 2 * np.pi, 3)
+    plan = np.sum(amps[:, None] * np.sin(2 * np.pi * freqs[:, None] * t + phases[:, None]), 0)
+    ramp = np.clip(np.minimum(t, duration - t) / 1.0, 0.0, 1.0)
+    window = ramp**3 * (10 - 15 * ramp + 6 * ramp**2)  # smooth 1 s fade in and out
+    return plan * window
+
+
+def simulate_backdriven_test(
+    rng: np.random.Generator,
+    condition: Condition = GC,
+    *,
+    robot: PSAxisParameters = PAPER_PS_AXIS,
+    estimates: PSAxisParameters = PAPER_PS_AXIS,
+    duration: float = 10.0,
+    rate: float = 200.0,
+    delay_steps: int = 1,
+    sensor_noise: float = 0.01,
+    sensor_bias: float | None = None,
+    encoder_noise: float = 1e-4,
+    human: HumanImpedance | None = None,
+):
+    """One back-driving test (Fig 7 / Fig 9) in closed loop.
+
+    Args:
+        rng: random generator.
+        condition: GC for section III-C, FC3 for section IV-A.
+        robot: true PS dynamics.
+        estimates: controller's estimates.
+        duration: [s].
+        rate: control and sampling rate [Hz].
+        delay_steps: controller delay [samples].
+        sensor_noise: load-cell noise SD [N m].
+        sensor_bias: load-cell offset [N m] (default: random, SD 0.05).
+        encoder_noise: [rad].
+        human: the user's impedance.
+
+    Returns:
+        The :class:`~armposture.wrist.force_control.PSSimulation`.
+    """
+    bias = rng.normal(0.0, 0.05) if sensor_bias is None else sensor_bias
+    return simulate_ps_axis(
+        backdriving_plan(rng, duration, rate),
+        condition,
+        control_rate=rate,
+        robot=robot,
+        estimates=estimates,
+        human=human,
+        delay_steps=delay_steps,
+        sensor_noise=sensor_noise,
+        sensor_bias=bias,
+        encoder_noise=encoder_noise,
+        rng=rng,
+    )
+
+
+def latency_damping(g_hat: float, rate: float, delay_steps: int) -> float:
+    """Apparent viscous friction of a sampled gravity compensation [N m s/rad].
+
+    ``g_hat * (delay_steps + 1/2) / rate``: the compensation lags the angle by
+    the delay plus half a zero-order-hold period.
+
+    Args:
+        g_hat: compensated gravity term [N m].
+        rate: control rate [Hz].
+        delay_steps: controller delay [samples].
+
+    Returns:
+        The damping to subtract from a regression made under GC.
+    """
+    return g_hat * (delay_steps + 0.5) / rate
+
+
+@dataclass(frozen=True)
+class PSIdentification:
+    """The identification of section III on simulated tests.
+
+    Attributes:
+        gravity_fits: one per static trial.
+        gc_fits: raw eq 7 fits, one per back-driven trial (gravity compensated).
+        gravity: mean ``g_PS`` [N m].
+        damping: mean ``b_PS``, latency-corrected [N m s/rad].
+        damping_raw: mean ``b_PS`` of the raw regression [N m s/rad].
+        inertia: mean ``B_PS`` [kg m^2].
+        offset: mean ``tau_0`` [N m].
+    """
+
+    gravity_fits: tuple[GravityFit, ...]
+    gc_fits: tuple[InertiaFrictionFit, ...]
+    gravity: float
+    damping: float
+    damping_raw: float
+    inertia: float
+    offset: float
+
+    @property
+    def parameters(self) -> PSAxisParameters:
+        """The identified dynamics as :class:`PSAxisParameters`."""
+        return PSAxisParameters(inertia=self.inertia, damping=self.damping, gravity=self.gravity)
+
+
+def identify_ps_axis(
+    rng: np.random.Generator,
+    *,
+    robot: PSAxisParameters = PAPER_PS_AXIS,
+    n_trials: int = 5,
+    duration: float = 10.0,
+    rate: float = 200.0,
+    delay_steps: int = 1,
+    cutoff: float = 8.0,
+) -> PSIdentification:
+    """Run the gravity and the inertia/friction procedures, ``n_trials`` each.
+
+    The back-driven tests compensate gravity with the ``g_PS`` identified by the
+    static tests (as in the paper); ``b_hat`` and ``B_hat`` are not used under GC.
+
+    Args:
+        rng: random generator.
+        robot: the true (simulated) dynamics to recover.
+        n_trials: trials per procedure (5 in the paper).
+        duration: length of each back-driven trial [s].
+        rate: sampling and control rate [Hz].
+        delay_steps: controller delay [samples].
+        cutoff: low-pass cut-off for the derivatives [Hz].
+
+    Returns:
+        A :class:`PSIdentification`.
+    """
+    gfits = tuple(fit_gravity(*simulate_static_test(rng, robot=robot)) for _ in range(n_trials))
+    g_hat = float(np.mean([f.gravity for f in gfits]))
+    est = PSAxisParameters(inertia=robot.inertia, damping=robot.damping, gravity=g_hat)
+    fits = []
+    for _ in range(n_trials):
+        sim = simulate_backdriven_test(
+            rng, GC, robot=robot, estimates=est, duration=duration, rate=rate,
+            delay_steps=delay_steps,
+        )
+        _, qd, qdd, tau = filtered_derivatives(sim.q_measured, sim.tau_sensed, rate, cutoff=cutoff)
+        edge = int(rate)  # drop the filter's edge transients (1 s each side)
+        fits.append(fit_inertia_friction(tau[edge:-edge], qd[edge:-edge], qdd[edge:-edge]))
+    raw = float(np.mean([f.damping for f in fits]))
+    return PSIdentification(
+        gravity_fits=gfits,
+        gc_fits=tuple(fits),
+        gravity=g_hat,
+        damping=raw - latency_damping(g_hat, rate, delay_steps),
+        damping_raw=raw,
+        inertia=float(np.mean([f.inertia for f in fits])),
+        offset=float(np.mean([f.offset for f in fits])),
+    )
