@@ -250,6 +250,7 @@ class Arm:
         hand0 = None
         if hand_frame is not None:
             hand0 = self.data.oMf[self._fid["hand"]].rotation.copy()
+        self._hand0 = hand0
         ax = np.array([axes[j] for j in arm_joints])
         self._chain = K.make_chain(centres[0], ax, centres[1], centres[2], hand0)
         self._lo = np.array(self.model.lowerPositionLimit, dtype=float)
