@@ -1,0 +1,74 @@
+"""The reaching experiment of paper 004 (sections 4-5): protocol, simulated subject, statistics.
+
+The paper's recordings are not public: the default study runs a SIMULATED subject
+(:mod:`.subject`) through the protocol (:mod:`.protocol`) and computes the
+statistics of section 5 (:mod:`.statistics`) for the measured swivel angle and the
+criteria (:mod:`.estimators`); :func:`report_section` is the study's part of
+``armposture reproduce``.
+"""
+
+from .protocol import (
+    PAPER_LABELS,
+    PROTOCOL_TARGETS,
+    Target,
+    TrialSpec,
+    WorkspaceGeometry,
+    protocol_targets,
+    sessions,
+    workspace_targets,
+)
+from .statistics import (
+    consistency_summary,
+    mean_target_category,
+    mean_target_errors,
+    posture_differences,
+    slope_category,
+    start_end,
+    systematic_errors,
+    target_postures,
+    trajectory_slope,
+    trajectory_slopes,
+)
+from .study import Analysis, analyse, report_section, run_study, simulate_protocol
+from .subject import (
+    SIMULATED_LABEL,
+    SubjectModel,
+    Trial,
+    default_subjects,
+    minimum_jerk,
+    simulate_subject,
+    simulate_trial,
+)
+
+__all__ = [
+    "PAPER_LABELS",
+    "PROTOCOL_TARGETS",
+    "SIMULATED_LABEL",
+    "Analysis",
+    "SubjectModel",
+    "Target",
+    "Trial",
+    "TrialSpec",
+    "WorkspaceGeometry",
+    "analyse",
+    "consistency_summary",
+    "default_subjects",
+    "mean_target_category",
+    "mean_target_errors",
+    "minimum_jerk",
+    "posture_differences",
+    "protocol_targets",
+    "report_section",
+    "run_study",
+    "sessions",
+    "simulate_protocol",
+    "simulate_subject",
+    "simulate_trial",
+    "slope_category",
+    "start_end",
+    "systematic_errors",
+    "target_postures",
+    "trajectory_slope",
+    "trajectory_slopes",
+    "workspace_targets",
+]

@@ -1,0 +1,212 @@
+"""Figures in the form of paper 004, Figs 10-17 (matplotlib, Agg, imported inside).
+
+Every function takes the analysis of :func:`armposture.reaching.study.analyse`
+(or the pieces it names), writes one PNG atomically and returns its path. When the
+data are simulated the title says so.
+"""
+
+from __future__ import annotations
+
+import io
+import math
+from pathlib import Path
+
+import numpy as np
+
+from ..io_utils import atomic_write_bytes
+from .protocol import PAPER_LABELS, PROTOCOL_TARGETS, WorkspaceGeometry, protocol_targets
+from .statistics import (
+    MEAN_TARGET_THRESHOLDS_DEG,
+    SLOPE_THRESHOLD,
+    mean_target_category,
+    slope_category,
+)
+
+__all__ = [
+    "plot_start_end",
+    "plot_consistency",
+    "plot_systematic",
+    "plot_trajectory_example",
+    "plot_categories",
+]
+
+_COLOURS = {"green": "#2ca02c", "yellow": "#e6b800", "red": "#d62728", "undefined": "#999999"}
+_NAMES = {
+    "measured": "measured",
+    "criterion_one": "Criterion I",
+    "criterion_two": "Criterion II",
+    "combined": "combined",
+}
+
+
+def _plt():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    return plt
+
+
+def _save(fig, path: Path) -> Path:
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", dpi=110)
+    _plt().close(fig)
+    atomic_write_bytes(path, buf.getvalue())
+    return Path(path)
+
+
+def _title(text: str, simulated: bool) -> str:
+    return f"SIMULATED - {text}" if simulated else text
+
+
+def plot_start_end(analysis, path: Path, *, source: str = "measured") -> Path:
+    """Fig 10: mean +- SD of start and end postures per target, one panel per subject."""
+    plt = _plt()
+    postures = analysis.postures[source]
+    subjects = analysis.subjects
+    fig, axes = plt.subplots(1, len(subjects), figsize=(3.2 * len(subjects), 3.4), sharey=True,
+                             squeeze=False)
+    for ax, subj in zip(axes[0], subjects, strict=True):
+        for k, tgt in enumerate(PROTOCOL_TARGETS):
+            tp = postures.get((subj, tgt))
+            if tp is None:
+                continue
+            for dx, vals, col in ((-0.15, tp.start, "C0"), (0.15, tp.end, "C3")):
+                if vals.size:
+                    ax.errorbar(k + 1 + dx, np.degrees(np.nanmean(vals)),
+                                yerr=np.degrees(np.nanstd(vals)), fmt="o", color=col, ms=4)
+        ax.set_title(subj)
+        ax.set_xticks(range(1, 9), [str(PAPER_LABELS[t]) for t in PROTOCOL_TARGETS])
+        ax.set_xlabel("target (1-8 = 25, 33, 38, 52, 59, 83, 88, 96)", fontsize=7)
+    axes[0][0].set_ylabel(f"{_NAMES[source]} swivel [deg]")
+    axes[0][0].plot([], [], "o", color="C0", label="start")
+    axes[0][0].plot([], [], "o", color="C3", label="end")
+    axes[0][0].legend(fontsize=7)
+    fig.suptitle(_title("start and end postures per target (cf. paper 004 Fig 10)",
+                        analysis.simulated), fontsize=9)
+    fig.tight_layout()
+    return _save(fig, path)
+
+
+def plot_consistency(analysis, path: Path, *, source: str, paper_median: float | None = None,
+                     paper_max: float | None = None) -> Path:
+    """Figs 11-13: average posture difference per target, per subject, with median and max."""
+    plt = _plt()
+    diffs = analysis.differences[source]
+    subjects = analysis.subjects
+    fig, ax = plt.subplots(figsize=(1.2 * len(subjects) + 3, 3.6))
+    data = [np.degrees(list(diffs[s].values())) for s in subjects]
+    ax.boxplot(data, whis=(0, 100))
+    for i, d in enumerate(data, start=1):
+        ax.plot(np.full(len(d), i) + np.linspace(-0.12, 0.12, len(d)), d, "k.", ms=4)
+    ax.set_xticks(range(1, len(subjects) + 1), subjects)
+    if paper_median is not None:
+        ax.axhline(paper_median, color="C0", ls="--", lw=1,
+                   label=f"paper: median < {paper_median:g}")
+    if paper_max is not None:
+        ax.axhline(paper_max, color="C3", ls="--", lw=1, label=f"paper: max < {paper_max:g}")
+    ax.set_ylabel("|mean start - mean end| [deg]")
+    ax.legend(fontsize=7)
+    fig_no = {"measured": "Fig 11", "criterion_one": "Fig 12", "criterion_two": "Fig 13"}
+    ax.set_title(_title(f"posture consistency, {_NAMES[source]} "
+                        f"(cf. paper 004 {fig_no.get(source, '')})", analysis.simulated),
+                 fontsize=9)
+    fig.tight_layout()
+    return _save(fig, path)
+
+
+def plot_systematic(analysis, path: Path, *, sources=("criterion_one", "criterion_two")) -> Path:
+    """Fig 14: mean estimated minus mean measured posture per target, start and end."""
+    plt = _plt()
+    sources = [s for s in sources if s in analysis.systematic]
+    fig, axes = plt.subplots(2, max(1, len(sources)), figsize=(5 * max(1, len(sources)), 5.5),
+                             squeeze=False, sharey=True)
+    subjects = analysis.subjects
+    width = 0.8 / len(subjects)
+    for j, src in enumerate(sources):
+        sys_ = analysis.systematic[src]
+        for i, which in enumerate(("start", "end")):
+            ax = axes[i][j]
+            for k, subj in enumerate(subjects):
+                vals = [math.degrees(sys_[(subj, t)][which]) if (subj, t) in sys_ else np.nan
+                        for t in PROTOCOL_TARGETS]
+                ax.bar(np.arange(1, 9) + (k - len(subjects) / 2 + 0.5) * width, vals, width,
+                       label=subj)
+            ax.axhline(0, color="k", lw=0.6)
+            ax.set_xticks(range(1, 9))
+            ax.set_title(f"{_NAMES[src]}: {which} posture", fontsize=8)
+            ax.set_ylabel("estimated - measured [deg]")
+    axes[-1][0].set_xlabel("target (1-8 = 25, 33, 38, 52, 59, 83, 88, 96)")
+    axes[0][0].legend(fontsize=6, ncol=2)
+    fig.suptitle(_title("systematic error per target (cf. paper 004 Fig 14)", analysis.simulated),
+                 fontsize=9)
+    fig.tight_layout()
+    return _save(fig, path)
+
+
+def plot_trajectory_example(trial, measured, estimated, slope, path: Path, *, source: str,
+                            simulated: bool) -> Path:
+    """Fig 15: swivel along one trajectory and the regression that defines p_TJ."""
+    plt = _plt()
+    fig, (a, b) = plt.subplots(1, 2, figsize=(8, 3.2))
+    a.plot(trial.time, np.degrees(measured), label="measured")
+    a.plot(trial.time, np.degrees(estimated), label=_NAMES[source])
+    a.set_xlabel("time [s]")
+    a.set_ylabel("swivel [deg]")
+    a.legend(fontsize=7)
+    b.plot(np.degrees(estimated), np.degrees(measured), ".", ms=3)
+    ok = np.isfinite(estimated) & np.isfinite(measured)
+    if ok.sum() > 2 and math.isfinite(slope):
+        e = np.degrees(estimated[ok])
+        m = np.degrees(measured[ok])
+        c = m.mean() - slope * e.mean()
+        xs = np.linspace(e.min(), e.max(), 10)
+        b.plot(xs, slope * xs + c, "k-", lw=1)
+    b.set_xlabel(f"{_NAMES[source]} [deg]")
+    b.set_ylabel("measured [deg]")
+    b.set_title(f"p_TJ = {slope:.2f} ({slope_category(slope)})", fontsize=8)
+    fig.suptitle(_title(f"trial {trial.subject} {trial.spec.start}->{trial.spec.end} "
+                        "(cf. paper 004 Fig 15)", simulated), fontsize=9)
+    fig.tight_layout()
+    return _save(fig, path)
+
+
+def plot_categories(analysis, path: Path, *, source: str,
+                    geometry: WorkspaceGeometry | None = None) -> Path:
+    """Figs 16-17: trajectories coloured by p_TJ, targets coloured by MEAN_target."""
+    plt = _plt()
+    targets = protocol_targets(geometry)
+    subjects = analysis.subjects
+    fig, axes = plt.subplots(1, len(subjects), figsize=(3.3 * len(subjects), 3.6), squeeze=False)
+    slopes = analysis.pair_slopes[source]
+    mean_t = analysis.mean_target[source]
+    for ax, subj in zip(axes[0], subjects, strict=True):
+        for (s, a, b), p in slopes.items():
+            if s != subj:
+                continue
+            pa, pb = targets[a].position, targets[b].position
+            # draw slightly offset so that a->b and b->a are both visible
+            d = pb - pa
+            off = 0.006 * np.array([-d[2], 0, d[0]]) / (np.linalg.norm(d) + 1e-12)
+            ax.annotate("", xy=(100 * (pb[0] + off[0]), 100 * (pb[2] + off[2])),
+                        xytext=(100 * (pa[0] + off[0]), 100 * (pa[2] + off[2])),
+                        arrowprops={"arrowstyle": "->", "color": _COLOURS[slope_category(p)],
+                                    "lw": 1.0})
+        for t, tg in targets.items():
+            err = mean_t.get((subj, t), math.nan)
+            ax.plot(100 * tg.position[0], 100 * tg.position[2], "o", ms=11,
+                    color=_COLOURS[mean_target_category(err)], mec="k")
+            ax.text(100 * tg.position[0], 100 * tg.position[2], str(PAPER_LABELS[t]),
+                    ha="center", va="center", fontsize=7)
+        ax.set_aspect("equal")
+        ax.set_title(subj, fontsize=8)
+        ax.set_xlabel("x (right) [cm]")
+    axes[0][0].set_ylabel("z (up) [cm]")
+    lo, hi = MEAN_TARGET_THRESHOLDS_DEG
+    fig.suptitle(_title(
+        f"{_NAMES[source]}: arrows p_TJ > {SLOPE_THRESHOLD} green, < -{SLOPE_THRESHOLD} red; "
+        f"targets MEAN < {lo:g} deg green, > {hi:g} red (cf. paper 004 Figs 16-17)",
+        analysis.simulated), fontsize=8)
+    fig.tight_layout()
+    return _save(fig, path)

@@ -1,0 +1,262 @@
+"""Posture statistics of paper 004, section 5, for any swivel-angle estimator.
+
+Every function takes the trials (:class:`~armposture.reaching.subject.Trial`, real
+or simulated) and, per trial, a swivel-angle array (radians, one value per sample):
+the measured one (``trial.swivel``) or an estimator's. Definitions:
+
+* **Start posture** of a trial: the swivel angle "when he/she moves away from the
+  target", the mean over the first ``window`` seconds (the finger held on the start
+  target); **end posture**: mean over the last ``window`` seconds (steady on the
+  end target). Chosen ``window`` = 0.1 s; the paper does not say how many samples.
+* **Average posture difference** at a target (Figs 10-13):
+  ``|mean(start postures at the target) - mean(end postures at the target)|`` over
+  all trials of a subject that start, respectively end, there; per subject the
+  median and the maximum over the eight targets.
+* **Systematic error** (Fig 14): per target, mean estimated minus mean measured
+  start posture, and the same for end postures.
+* **Slope p_TJ** (Figs 15-17): the slope of the first-order least-squares regression
+  of the measured swivel angle on the estimated swivel angle along one trajectory,
+  ``p = cov(est, meas) / var(est)`` (section 5.2: "regression of the measured swivel
+  angles with respect to the estimated swivel angles"). Categories: green
+  ``p > 0.6``, red ``p < -0.6``, yellow otherwise. A trajectory whose estimate does
+  not vary (``var(est)`` below ``(0.01 deg)^2``) has no defined slope (NaN, category
+  ``"undefined"``).
+* **MEAN_target** (Figs 16-17): the mean absolute estimation error of the postures at
+  a target (the start postures of the trials leaving it and the end postures of the
+  trials reaching it). Categories: green < 10 deg, red > 20 deg, yellow between.
+"""
+
+from __future__ import annotations
+
+import math
+from collections import defaultdict
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..exceptions import DegenerateFitError, InputError
+from .subject import Trial
+
+__all__ = [
+    "POSTURE_WINDOW_S",
+    "SLOPE_THRESHOLD",
+    "MEAN_TARGET_THRESHOLDS_DEG",
+    "TargetPostures",
+    "start_end",
+    "target_postures",
+    "posture_differences",
+    "consistency_summary",
+    "systematic_errors",
+    "trajectory_slope",
+    "slope_category",
+    "trajectory_slopes",
+    "mean_target_errors",
+    "mean_target_category",
+    "wrap_angle",
+]
+
+#: Averaging window of start and end postures [s].
+POSTURE_WINDOW_S = 0.1
+#: |p_TJ| threshold between the categories of Figs 16-17.
+SLOPE_THRESHOLD = 0.6
+#: MEAN_target thresholds of Figs 16-17 [deg].
+MEAN_TARGET_THRESHOLDS_DEG = (10.0, 20.0)
+_MIN_VAR = math.radians(0.01) ** 2
+
+
+def wrap_angle(x: np.ndarray) -> np.ndarray:
+    """Wrap angles to ``(-pi, pi]`` [rad]."""
+    return -((-np.asarray(x) + np.pi) % (2.0 * np.pi) - np.pi)
+
+
+def _check(trials: Sequence[Trial], swivels: Sequence[np.ndarray]) -> None:
+    if len(trials) != len(swivels):
+        raise InputError(f"{len(trials)} trials but {len(swivels)} swivel arrays")
+    for t, s in zip(trials, swivels, strict=True):
+        if np.shape(s) != t.time.shape:
+            raise InputError(
+                f"trial {t.subject} {t.spec}: swivel shape {np.shape(s)} != time {t.time.shape}"
+            )
+
+
+def start_end(
+    trial: Trial, swivel: np.ndarray, window: float = POSTURE_WINDOW_S
+) -> tuple[float, float]:
+    """Start and end posture of one trial [rad] (circular means over the windows).
+
+    NaN samples are ignored; a window with no finite sample gives NaN.
+    """
+    t = trial.time
+    first = t <= t[0] + window + 1e-12
+    last = t >= t[-1] - window - 1e-12
+
+    def cmean(x: np.ndarray) -> float:
+        x = x[np.isfinite(x)]
+        return float(np.arctan2(np.sin(x).mean(), np.cos(x).mean())) if x.size else math.nan
+
+    return cmean(np.asarray(swivel)[first]), cmean(np.asarray(swivel)[last])
+
+
+@dataclass(frozen=True)
+class TargetPostures:
+    """Start and end postures of one subject at one target [rad].
+
+    Attributes:
+        subject: subject label.
+        target: target number.
+        start: start postures (one per trial leaving the target).
+        end: end postures (one per trial reaching the target).
+    """
+
+    subject: str
+    target: int
+    start: np.ndarray
+    end: np.ndarray
+
+    @property
+    def start_mean(self) -> float:
+        """Mean start posture [rad]."""
+        return float(np.nanmean(self.start)) if self.start.size else math.nan
+
+    @property
+    def end_mean(self) -> float:
+        """Mean end posture [rad]."""
+        return float(np.nanmean(self.end)) if self.end.size else math.nan
+
+    @property
+    def difference(self) -> float:
+        """Average posture difference ``|mean start - mean end|`` [rad]."""
+        return abs(float(wrap_angle(self.start_mean - self.end_mean)))
+
+
+def target_postures(
+    trials: Sequence[Trial], swivels: Sequence[np.ndarray], window: float = POSTURE_WINDOW_S
+) -> dict[tuple[str, int], TargetPostures]:
+    """Start and end postures per (subject, target) for one swivel source."""
+    _check(trials, swivels)
+    starts: dict[tuple[str, int], list[float]] = defaultdict(list)
+    ends: dict[tuple[str, int], list[float]] = defaultdict(list)
+    for trial, sw in zip(trials, swivels, strict=True):
+        a, b = start_end(trial, sw, window)
+        starts[(trial.subject, trial.spec.start)].append(a)
+        ends[(trial.subject, trial.spec.end)].append(b)
+    keys = sorted(set(starts) | set(ends))
+    return {
+        k: TargetPostures(k[0], k[1], np.array(starts.get(k, [])), np.array(ends.get(k, [])))
+        for k in keys
+    }
+
+
+def posture_differences(
+    trials: Sequence[Trial], swivels: Sequence[np.ndarray], window: float = POSTURE_WINDOW_S
+) -> dict[str, dict[int, float]]:
+    """Average posture difference per subject and target [rad] (Figs 11-13)."""
+    out: dict[str, dict[int, float]] = defaultdict(dict)
+    for (subj, tgt), tp in target_postures(trials, swivels, window).items():
+        if tp.start.size and tp.end.size:
+            out[subj][tgt] = tp.difference
+    return dict(out)
+
+
+def consistency_summary(differences: dict[str, dict[int, float]]) -> dict[str, dict[str, float]]:
+    """Per subject: median and maximum of the average posture differences [rad]."""
+    return {
+        s: {"median": float(np.median(list(d.values()))), "max": float(np.max(list(d.values())))}
+        for s, d in differences.items()
+    }
+
+
+def systematic_errors(
+    trials: Sequence[Trial],
+    measured: Sequence[np.ndarray],
+    estimated: Sequence[np.ndarray],
+    window: float = POSTURE_WINDOW_S,
+) -> dict[tuple[str, int], dict[str, float]]:
+    """Per (subject, target): mean est - mean measured, start and end postures [rad]."""
+    m = target_postures(trials, measured, window)
+    e = target_postures(trials, estimated, window)
+    return {
+        k: {
+            "start": float(wrap_angle(e[k].start_mean - m[k].start_mean)),
+            "end": float(wrap_angle(e[k].end_mean - m[k].end_mean)),
+            "measured_start": m[k].start_mean,
+            "measured_end": m[k].end_mean,
+            "estimated_start": e[k].start_mean,
+            "estimated_end": e[k].end_mean,
+        }
+        for k in m
+    }
+
+
+def trajectory_slope(measured: np.ndarray, estimated: np.ndarray) -> float:
+    """Slope p_TJ of the regression ``measured = p * estimated + c`` along a trajectory.
+
+    Args:
+        measured: shape ``(n,)`` [rad].
+        estimated: shape ``(n,)`` [rad] (unwrapped with respect to ``measured``).
+
+    Returns:
+        The slope [-], NaN when the estimate does not vary.
+
+    Raises:
+        DegenerateFitError: fewer than 3 samples with both values finite.
+    """
+    m = np.asarray(measured, dtype=np.float64)
+    e = np.asarray(estimated, dtype=np.float64)
+    ok = np.isfinite(m) & np.isfinite(e)
+    if ok.sum() < 3:
+        raise DegenerateFitError(f"p_TJ needs >= 3 finite samples, got {int(ok.sum())}")
+    m, e = m[ok], e[ok]
+    e = m + wrap_angle(e - m)  # remove 2 pi jumps between the two
+    ve = float(np.var(e))
+    if ve < _MIN_VAR:
+        return math.nan
+    return float(np.mean((e - e.mean()) * (m - m.mean())) / ve)
+
+
+def slope_category(p: float) -> str:
+    """``"green"`` (p > 0.6), ``"red"`` (p < -0.6), ``"yellow"``, or ``"undefined"``."""
+    if not math.isfinite(p):
+        return "undefined"
+    if p > SLOPE_THRESHOLD:
+        return "green"
+    if p < -SLOPE_THRESHOLD:
+        return "red"
+    return "yellow"
+
+
+def trajectory_slopes(
+    trials: Sequence[Trial], measured: Sequence[np.ndarray], estimated: Sequence[np.ndarray]
+) -> list[float]:
+    """p_TJ of every trial, in order."""
+    _check(trials, measured)
+    _check(trials, estimated)
+    return [trajectory_slope(m, e) for m, e in zip(measured, estimated, strict=True)]
+
+
+def mean_target_errors(
+    trials: Sequence[Trial],
+    measured: Sequence[np.ndarray],
+    estimated: Sequence[np.ndarray],
+    window: float = POSTURE_WINDOW_S,
+) -> dict[tuple[str, int], float]:
+    """MEAN_target per (subject, target): mean |est - measured| of the target postures [rad]."""
+    _check(trials, measured)
+    _check(trials, estimated)
+    errs: dict[tuple[str, int], list[float]] = defaultdict(list)
+    for trial, m, e in zip(trials, measured, estimated, strict=True):
+        ma, mb = start_end(trial, m, window)
+        ea, eb = start_end(trial, e, window)
+        errs[(trial.subject, trial.spec.start)].append(abs(float(wrap_angle(ea - ma))))
+        errs[(trial.subject, trial.spec.end)].append(abs(float(wrap_angle(eb - mb))))
+    return {k: float(np.nanmean(v)) for k, v in sorted(errs.items())}
+
+
+def mean_target_category(error_rad: float) -> str:
+    """``"green"`` (< 10 deg), ``"red"`` (> 20 deg) or ``"yellow"`` for MEAN_target."""
+    deg = math.degrees(error_rad)
+    lo, hi = MEAN_TARGET_THRESHOLDS_DEG
+    if not math.isfinite(deg):
+        return "undefined"
+    return "green" if deg < lo else ("red" if deg > hi else "yellow")

@@ -1,0 +1,280 @@
+"""A SIMULATED subject for the reaching protocol (the paper's recordings are not public).
+
+Everything this module produces is a simulation and is labelled so
+(:data:`SIMULATED_LABEL`). The model, and why:
+
+* **Segments** from stature (Drillis and Contini 1966, as tabulated by Winter 2009):
+  upper arm 0.186 H, forearm 0.146 H, hand (wrist to fingertip) 0.108 H, unless
+  given.
+* **Fingertip path**: minimum-jerk point-to-point motion (Flash and Hogan 1985),
+  ``s(tau) = 10 tau^3 - 15 tau^4 + 6 tau^5`` on the straight line between the start
+  and end targets, of duration ``0.6 s + 1.6 s/m x distance`` (self-paced reaches of
+  0.1-0.5 m take 0.8-1.4 s), with 0.2 s of holding on the start target before and
+  0.3 s on the end target after (the trial files of the paper start with the finger
+  on the start target and end after it is steady). The fingertip lands within
+  ``pointing_sd`` (3 mm) of the target centre.
+* **Posture model** (subject-specific). The preferred swivel angle at a fingertip
+  position ``T`` is Criterion I's closed form evaluated at ``T`` (the virtual target at
+  the mouth from the subject's stature) plus a subject-specific lowering of the
+  elbow ``delta(T) = d0 + dx x + dz z`` (gravity pulls the elbow below the kinematic
+  optimum; section 5.1 reports that Criterion I expects a higher elbow than measured).
+  A reach from ``A`` to ``B`` ends at the preferred posture of ``B`` plus a fraction
+  ``hysteresis`` of the difference between the preferred postures of ``A`` and ``B``
+  (final posture depends on the start, Desmurget et al. 1998, the paper's ref 9),
+  with a smooth transport excursion ``bump x 4 s (1 - s)`` scaled by the reach
+  distance. Each start and end posture has an independent trial-to-trial deviation
+  of SD ``trial_sd`` (3.75 deg: the 3.5-4 deg reported for human arm postures),
+  blended along the reach by ``s``.
+* **Arm geometry**: the elbow lies on the circle of the triangle shoulder - elbow -
+  fingertip (forearm and hand in line, as the subjects were instructed), and the
+  wrist on the segment elbow-fingertip at the forearm's length from the elbow. The
+  shoulder is fixed at the origin (subjects strapped to the chair back).
+* **Measurement noise**: white Gaussian noise of ``marker_noise`` (2 mm) on each
+  coordinate of the measured elbow and wrist centres, at 100 Hz.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..exceptions import InputError
+from .protocol import PROTOCOL_TARGETS, TrialSpec, WorkspaceGeometry, protocol_targets, sessions
+
+__all__ = [
+    "SIMULATED_LABEL",
+    "SubjectModel",
+    "Trial",
+    "default_subjects",
+    "minimum_jerk",
+    "simulate_trial",
+    "simulate_subject",
+]
+
+#: Label carried by every simulated output (tables, figures, reports).
+SIMULATED_LABEL = "SIMULATED subject (armposture.reaching.subject), not a human recording"
+
+
+@dataclass(frozen=True)
+class SubjectModel:
+    """Parameters of one simulated subject (lengths [m], angles [rad], times [s]).
+
+    Attributes:
+        name: subject label.
+        height: stature [m].
+        body_mass: body mass [kg].
+        sex: ``"male"`` or ``"female"``.
+        lowering: ``(d0, dx, dz)``: elbow lowering relative to Criterion I,
+            ``d0 + dx x + dz z`` [rad, rad/m, rad/m], positive = lower elbow.
+        hysteresis: fraction of the start-end preferred-posture difference kept at the
+            end of a reach [-].
+        bump: transport excursion of the swivel angle per metre of reach [rad/m].
+        trial_sd: trial-to-trial SD of start and end postures [rad].
+        marker_noise: measurement noise SD per coordinate [m].
+        pointing_sd: fingertip scatter about the target centre, per coordinate [m].
+        rate: sampling rate [Hz].
+        upper_arm_length, forearm_length, hand_length: segments [m] (None: from height).
+    """
+
+    name: str
+    height: float = 1.75
+    body_mass: float = 75.0
+    sex: str = "male"
+    lowering: tuple[float, float, float] = (math.radians(20.0), 0.0, 0.0)
+    hysteresis: float = 0.15
+    bump: float = math.radians(10.0)
+    trial_sd: float = math.radians(3.75)
+    marker_noise: float = 0.002
+    pointing_sd: float = 0.003
+    rate: float = 100.0
+    upper_arm_length: float | None = None
+    forearm_length: float | None = None
+    hand_length: float | None = None
+
+    @property
+    def l1(self) -> float:
+        """Upper-arm length [m]."""
+        return self.upper_arm_length or 0.186 * self.height
+
+    @property
+    def l2(self) -> float:
+        """Forearm length [m]."""
+        return self.forearm_length or 0.146 * self.height
+
+    @property
+    def hand(self) -> float:
+        """Wrist-to-fingertip length [m]."""
+        return self.hand_length or 0.108 * self.height
+
+    def mouth(self) -> np.ndarray:
+        """Criterion I's virtual target for this subject (base frame) [m]."""
+        from ..criteria.target import mouth_target
+
+        return np.asarray(mouth_target(self.height, "right"), dtype=np.float64)
+
+
+@dataclass
+class Trial:
+    """One simulated (or recorded) reaching trial, base frame.
+
+    Attributes:
+        subject: subject label.
+        spec: session, repeat, start and end targets.
+        time: shape ``(n,)`` [s].
+        shoulder: shape ``(n, 3)`` [m].
+        elbow: measured elbow centre, shape ``(n, 3)`` [m].
+        wrist: measured wrist centre, shape ``(n, 3)`` [m].
+        fingertip: fingertip, shape ``(n, 3)`` [m].
+        swivel: measured swivel angle from the measured centres, shape ``(n,)`` [rad].
+        true_swivel: the model's swivel angle before measurement noise (simulation
+            only), shape ``(n,)`` [rad].
+        simulated: True for simulated trials.
+    """
+
+    subject: str
+    spec: TrialSpec
+    time: np.ndarray
+    shoulder: np.ndarray
+    elbow: np.ndarray
+    wrist: np.ndarray
+    fingertip: np.ndarray
+    swivel: np.ndarray
+    true_swivel: np.ndarray | None = None
+    simulated: bool = True
+    info: dict = field(default_factory=dict)
+
+
+def default_subjects(seed: int = 0, n: int = 5) -> list[SubjectModel]:
+    """Five simulated subjects like the paper's (three men, two women, 22-38 years).
+
+    Statures and masses are fixed; the posture parameters are drawn with
+    ``numpy.random.default_rng(seed)``: lowering d0 in 12-28 deg, dx and dz in
+    +-25 deg/m, hysteresis 0.05-0.3, transport bump +-20 deg/m.
+    """
+    rng = np.random.default_rng(seed)
+    body = [(1.80, 80.0, "male"), (1.75, 72.0, "male"), (1.70, 66.0, "male"),
+            (1.66, 58.0, "female"), (1.60, 54.0, "female")]
+    if not 1 <= n <= len(body):
+        raise InputError(f"n must be 1-{len(body)}, got {n}")
+    out = []
+    for i in range(n):
+        h, m, sex = body[i]
+        out.append(
+            SubjectModel(
+                name=f"S{i + 1}",
+                height=h,
+                body_mass=m,
+                sex=sex,
+                lowering=(
+                    math.radians(rng.uniform(12.0, 28.0)),
+                    math.radians(rng.uniform(-25.0, 25.0)),
+                    math.radians(rng.uniform(-25.0, 25.0)),
+                ),
+                hysteresis=float(rng.uniform(0.05, 0.3)),
+                bump=math.radians(rng.uniform(-20.0, 20.0)),
+            )
+        )
+    return out
+
+
+def minimum_jerk(tau: np.ndarray) -> np.ndarray:
+    """Minimum-jerk position profile ``10 tau^3 - 15 tau^4 + 6 tau^5`` on [0, 1]."""
+    t = np.clip(tau, 0.0, 1.0)
+    return t**3 * (10.0 - 15.0 * t + 6.0 * t * t)
+
+
+def _preferred(subject: SubjectModel, fingertip: np.ndarray, mouth: np.ndarray) -> np.ndarray:
+    from ..criteria.criterion_one import criterion_one
+
+    phi_k = criterion_one(np.zeros(3), fingertip, mouth)
+    d0, dx, dz = subject.lowering
+    # positive lowering moves the elbow down: toward phi = 0 from the lateral side.
+    # For the right arm the lateral elbow is negative, so lowering adds.
+    return phi_k + d0 + dx * fingertip[..., 0] + dz * fingertip[..., 2]
+
+
+def simulate_trial(
+    subject: SubjectModel,
+    spec: TrialSpec,
+    rng: np.random.Generator,
+    geometry: WorkspaceGeometry | None = None,
+    *,
+    mouth: np.ndarray | None = None,
+) -> Trial:
+    """Simulate one trial (see the module docstring for the model).
+
+    Args:
+        subject: the subject.
+        spec: start and end targets.
+        rng: the random generator (the caller creates it from a seed).
+        geometry: workspace geometry (default :class:`WorkspaceGeometry`).
+        mouth: Criterion I's virtual target (default from the subject's height).
+
+    Returns:
+        The trial, labelled simulated.
+    """
+    from ..swivel import elbow_position, swivel_angle
+
+    geometry = geometry or WorkspaceGeometry(fingertip_offset=subject.hand)
+    targets = protocol_targets(geometry)
+    mouth = subject.mouth() if mouth is None else mouth
+    a = targets[spec.start].position + rng.normal(scale=subject.pointing_sd, size=3)
+    b = targets[spec.end].position + rng.normal(scale=subject.pointing_sd, size=3)
+    dist = float(np.linalg.norm(b - a))
+    duration = 0.6 + 1.6 * dist
+    hold_start, hold_end = 0.2, 0.3
+    dt = 1.0 / subject.rate
+    time = np.arange(0.0, hold_start + duration + hold_end + 0.5 * dt, dt)
+    s = minimum_jerk((time - hold_start) / duration)
+    tip = a + s[:, None] * (b - a)
+    pa, pb = _preferred(subject, np.stack([a, b]), mouth)
+    eps_a, eps_b = rng.normal(scale=subject.trial_sd, size=2)
+    phi = (
+        _preferred(subject, tip, mouth)
+        + subject.hysteresis * (pa - pb) * s
+        + subject.bump * dist * 4.0 * s * (1.0 - s)
+        + eps_a + (eps_b - eps_a) * s
+    )
+    shoulder = np.zeros_like(tip)
+    reach = subject.l2 + subject.hand
+    elbow = elbow_position(shoulder, tip, phi, subject.l1, reach)
+    wrist = elbow + (subject.l2 / reach) * (tip - elbow)
+    true_swivel = swivel_angle(shoulder, elbow, wrist)
+    noise = rng.normal(scale=subject.marker_noise, size=(2,) + tip.shape)
+    elbow_m, wrist_m = elbow + noise[0], wrist + noise[1]
+    swivel = swivel_angle(shoulder, elbow_m, wrist_m)
+    return Trial(
+        subject.name, spec, time, shoulder, elbow_m, wrist_m, tip, swivel, true_swivel,
+        simulated=True, info={"label": SIMULATED_LABEL},
+    )
+
+
+def simulate_subject(
+    subject: SubjectModel,
+    seed: int,
+    *,
+    repeats: int = 5,
+    targets: tuple[int, ...] = PROTOCOL_TARGETS,
+    geometry: WorkspaceGeometry | None = None,
+) -> list[Trial]:
+    """Simulate the whole protocol (8 sessions x 7 starts x ``repeats``) for a subject.
+
+    Args:
+        subject: the subject.
+        seed: seed of ``numpy.random.default_rng`` (created here).
+        repeats: repeats per start target (5 in the paper).
+        targets: protocol targets.
+        geometry: workspace geometry (default: :class:`WorkspaceGeometry` with the
+            subject's hand length as fingertip offset).
+
+    Returns:
+        The trials, session by session.
+    """
+    rng = np.random.default_rng(seed)
+    mouth = subject.mouth()
+    return [
+        simulate_trial(subject, spec, rng, geometry, mouth=mouth)
+        for spec in sessions(repeats, targets)
+    ]
