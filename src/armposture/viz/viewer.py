@@ -326,7 +326,7 @@ class ArmViewer:
         label = node["label"]
         if first:
             label.set_object(
-                g.Mesh(_PlaneGeometry(0.3, 0.3), _text_material(st.label, st.colour))
+                g.Mesh(_PlaneGeometry(0.16, 0.16), _text_material(st.label, st.colour))
             )
         # The label plane stands in the x-z plane (facing the viewer in front, -y).
         label.set_transform(_homogeneous(_FACING_FRONT, tip + np.array([0.0, 0.0, -0.08])))
@@ -521,7 +521,7 @@ class ArmViewer:
         self._targets[name] = (p, label)
         node = self._root["targets"][name]
         node["sphere"].set_object(g.Sphere(radius), g.MeshPhongMaterial(color=0xD62728))
-        node["label"].set_object(g.Mesh(_PlaneGeometry(0.3, 0.3),
+        node["label"].set_object(g.Mesh(_PlaneGeometry(0.16, 0.16),
                                         _text_material(name, 0xD62728)))
         node["label"].set_transform(_homogeneous(_FACING_FRONT, np.array([0.0, 0.0, 0.06])))
         node.set_transform(_homogeneous(np.eye(3), p))
