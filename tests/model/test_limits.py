@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from armposture.exceptions import InputError
-from armposture.model import hand_distal_axis, humerus_rotation, joint_limits
+from armposture.model import hand_distal_axis, hand_palmar_axis, humerus_rotation, joint_limits
 
 from . import _helpers as h
 
@@ -121,10 +121,11 @@ def test_wrist_sign_conventions(side):
     """q5 > 0 pronates, q6 > 0 flexes, q7 > 0 deviates radially (neutral forearm at q5 = 0)."""
     medial = np.array([-1.0, 0.0, 0.0]) if side == "right" else np.array([1.0, 0.0, 0.0])
     forward = np.array([0.0, 1.0, 0.0])
-    # Palm normal at q = 0 faces medially (neutral forearm); it is a fixed axis of frame 7.
-    f7_zero = h.frames(side, np.zeros(7), L1, L2)[7][:3, :3]
-    palm_in_7 = f7_zero.T @ medial
-    palm_in_7 = np.round(palm_in_7)  # the frame axes are aligned to ~1e-4 at q = 0
+    # Palm normal (a fixed axis of frame 7) faces medially at q = 0 (neutral forearm).
+    palm_in_7 = hand_palmar_axis(side)
+    palm_zero = h.frames(side, np.zeros(7), L1, L2)[7][:3, :3] @ palm_in_7
+    np.testing.assert_allclose(palm_zero, medial, atol=2e-4)
+    np.testing.assert_allclose(np.cross(hand_distal_axis(side), palm_in_7) @ palm_in_7, 0.0)
     # Pronation from neutral turns the palm backward.
     q = np.zeros(7)
     q[4] = math.radians(30)

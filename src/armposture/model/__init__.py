@@ -35,6 +35,7 @@ from .urdf import (
     default_urdf_path,
     exo_ul7_urdf,
     hand_distal_axis,
+    hand_palmar_axis,
     write_exo_ul7_urdf,
 )
 
@@ -56,6 +57,7 @@ __all__ = [
     "dh_parameters",
     "exo_ul7_urdf",
     "hand_distal_axis",
+    "hand_palmar_axis",
     "humerus_rotation",
     "joint_limits",
     "modified_dh_transform",

@@ -167,7 +167,14 @@ def base_transform(side: str) -> np.ndarray:
 
 
 def base_rotation(side: str) -> np.ndarray:
-    """Rotation part of :func:`base_transform`, shape (3, 3)."""
+    """Rotation part of :func:`base_transform`, shape (3, 3).
+
+    Example (eq 3 of paper 004, the left arm):
+        >>> np.round(base_rotation("left"), 4)
+        array([[ 0.    , -0.7071,  0.7071],
+               [-0.6756, -0.5213, -0.5213],
+               [ 0.7373, -0.4777, -0.4777]])
+    """
     return base_transform(side)[:3, :3]
 
 

@@ -67,6 +67,7 @@ __all__ = [
     "write_exo_ul7_urdf",
     "default_urdf_path",
     "hand_distal_axis",
+    "hand_palmar_axis",
     "rpy_from_matrix",
     "matrix_from_rpy",
 ]
@@ -169,6 +170,17 @@ def hand_distal_axis(side: str) -> np.ndarray:
     points straight down, along the forearm.
     """
     return np.array([1.0, 0.0, 0.0]) if check_side(side) == "left" else np.array([-1.0, 0.0, 0.0])
+
+
+def hand_palmar_axis(side: str) -> np.ndarray:
+    """Unit vector of DH frame 7 normal to the palm, pointing out of the palm, shape (3,).
+
+    A convention (the DH model has no palm): q5 = 0 is the neutral forearm, so at
+    q = 0 the palm faces the thigh (medially). That is ``(0, 0, -1)`` of frame 7 on
+    the right arm and ``(0, 0, +1)`` on the left arm (z7 points to the subject's
+    right, +x, on both arms at q = 0).
+    """
+    return np.array([0.0, 0.0, 1.0]) if check_side(side) == "left" else np.array([0.0, 0.0, -1.0])
 
 
 def _resolve_lengths(
