@@ -205,8 +205,9 @@ def swivel_frame(
     s = as_vectors(shoulder, "shoulder")
     w = as_vectors(wrist, "wrist")
     ax, ay, az = _reference(reference)
-    f = _frame_kernel(BATCH, s[..., 0], s[..., 1], s[..., 2], w[..., 0], w[..., 1], w[..., 2],
-                      ax, ay, az)
+    with np.errstate(invalid="ignore", divide="ignore"):  # degenerate cases raise below
+        f = _frame_kernel(BATCH, s[..., 0], s[..., 1], s[..., 2], w[..., 0], w[..., 1],
+                          w[..., 2], ax, ay, az)
     scale = float(np.max(np.abs(w - s))) if w.size else 1.0
     _check_frame(f, max(scale, 1.0), GEOMETRY_TOLERANCE)
     return (
@@ -265,12 +266,14 @@ def swivel_angle(
             f"shoulder, elbow and wrist shapes {s.shape}, {e.shape}, {w.shape} do not broadcast."
         ) from None
     ax, ay, az = _reference(reference)
-    f = _frame_kernel(BATCH, s[..., 0], s[..., 1], s[..., 2], w[..., 0], w[..., 1], w[..., 2],
-                      ax, ay, az)
+    with np.errstate(invalid="ignore", divide="ignore"):  # degenerate cases raise below
+        f = _frame_kernel(BATCH, s[..., 0], s[..., 1], s[..., 2], w[..., 0], w[..., 1],
+                          w[..., 2], ax, ay, az)
     scale = max(float(np.max(np.abs(w - s))) if w.size else 1.0, 1e-3)
     _check_frame(f, scale, GEOMETRY_TOLERANCE)
-    phi, radius = _angle_kernel(BATCH, f, s[..., 0], s[..., 1], s[..., 2],
-                                e[..., 0], e[..., 1], e[..., 2])
+    with np.errstate(invalid="ignore"):
+        phi, radius = _angle_kernel(BATCH, f, s[..., 0], s[..., 1], s[..., 2],
+                                    e[..., 0], e[..., 1], e[..., 2])
     degenerate = radius <= GEOMETRY_TOLERANCE * scale
     if np.any(degenerate):
         if not return_degenerate:
@@ -313,8 +316,9 @@ def elbow_circle(
     """
     s, w, l1, l2, ref = _elbow_inputs(shoulder, wrist, upper_arm_length, forearm_length,
                                       reference)
-    f = _frame_kernel(BATCH, s[..., 0], s[..., 1], s[..., 2], w[..., 0], w[..., 1], w[..., 2],
-                      *ref)
+    with np.errstate(invalid="ignore", divide="ignore"):  # degenerate cases raise below
+        f = _frame_kernel(BATCH, s[..., 0], s[..., 1], s[..., 2], w[..., 0], w[..., 1],
+                          w[..., 2], *ref)
     _check_frame(f, l1 + l2, GEOMETRY_TOLERANCE)
     ca = _checked_cos_alpha(f.d, l1, l2)
     radius = l1 * np.sqrt(1.0 - ca * ca)
@@ -406,8 +410,9 @@ def elbow_position(
     s = np.broadcast_to(s, shape + (3,))
     w = np.broadcast_to(w, shape + (3,))
     phi = np.broadcast_to(phi, shape)
-    f = _frame_kernel(BATCH, s[..., 0], s[..., 1], s[..., 2], w[..., 0], w[..., 1], w[..., 2],
-                      *ref)
+    with np.errstate(invalid="ignore", divide="ignore"):  # degenerate cases raise below
+        f = _frame_kernel(BATCH, s[..., 0], s[..., 1], s[..., 2], w[..., 0], w[..., 1],
+                          w[..., 2], *ref)
     _check_frame(f, l1 + l2, GEOMETRY_TOLERANCE)
     ca = _checked_cos_alpha(f.d, l1, l2)
     ex, ey, ez = _elbow_kernel(BATCH, f, s[..., 0], s[..., 1], s[..., 2], l1, ca,
