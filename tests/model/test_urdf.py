@@ -271,3 +271,24 @@ def test_generator_rejects_bad_inputs(kwargs, error, match):
 def test_generator_rejects_bad_side():
     with pytest.raises(InputError, match="side"):
         exo_ul7_urdf("middle")
+
+
+def test_default_path_is_found_in_a_wheel_layout_and_in_a_checkout(tmp_path):
+    from armposture.model.urdf import _urdf_candidates
+
+    wheel_pkg = tmp_path / "site-packages" / "armposture"
+    checkout_pkg = tmp_path / "repo" / "src" / "armposture"
+    wheel_file, _ = _urdf_candidates(wheel_pkg, "exo_ul7_left.urdf")
+    _, checkout_file = _urdf_candidates(checkout_pkg, "exo_ul7_left.urdf")
+    assert wheel_file == tmp_path / "site-packages" / "armposture" / "_data" / "urdf" / (
+        "exo_ul7_left.urdf"
+    )
+    assert checkout_file == tmp_path / "repo" / "urdf" / "exo_ul7_left.urdf"
+    # ... and that wheel folder is where pyproject.toml puts <repo>/urdf.
+    import tomllib
+
+    config = tomllib.loads((REPO / "pyproject.toml").read_text(encoding="utf-8"))
+    force = config["tool"]["hatch"]["build"]["targets"]["wheel"]["force-include"]
+    assert force["urdf"] == "armposture/_data/urdf"
+    # In this checkout, the committed file is the one found.
+    assert default_urdf_path("left") == REPO / "urdf" / "exo_ul7_left.urdf"

@@ -418,15 +418,24 @@ def default_urdf_path(side: str = "right") -> Path:
         FileNotFoundError: neither location holds the file.
     """
     name = f"exo_ul7_{check_side(side)}.urdf"
-    package = Path(__file__).resolve().parents[1]  # .../armposture
-    candidates = (
-        package / "_data" / "urdf" / name,  # installed wheel
-        package.parents[1] / "urdf" / name,  # editable checkout: <repo>/src/armposture
-    )
+    candidates = _urdf_candidates(Path(__file__).resolve().parents[1], name)
     for candidate in candidates:
         if candidate.is_file():
             return candidate
     raise FileNotFoundError(
         f"{name} not found in {', '.join(str(c.parent) for c in candidates)}; "
         f"write it with `armposture urdf --side {side} -o {name}`."
+    )
+
+
+def _urdf_candidates(package_dir: Path, name: str) -> tuple[Path, Path]:
+    """Where ``name`` may be, given the folder of the ``armposture`` package.
+
+    First the wheel's data folder (``armposture/_data/urdf``, from the
+    ``force-include`` of ``pyproject.toml``), then the checkout's ``urdf/`` folder
+    (``<repo>/src/armposture`` -> ``<repo>/urdf``).
+    """
+    return (
+        package_dir / "_data" / "urdf" / name,
+        package_dir.parents[1] / "urdf" / name,
     )
