@@ -40,7 +40,14 @@ from .._validation import as_vectors
 from ..exceptions import DegenerateFitError, ShapeError
 from .rotations import angle_vector_from_rotvec
 
-__all__ = ["N_COEFFICIENTS", "DondersFit", "fit_donders", "donders_design", "donders_surface"]
+__all__ = [
+    "N_COEFFICIENTS",
+    "DondersFit",
+    "fit_donders",
+    "donders_design",
+    "donders_surface",
+    "torsion_on_surface",
+]
 
 #: Number of coefficients of eq 9.
 N_COEFFICIENTS = 6
@@ -249,3 +256,43 @@ def fit_donders(rotvecs, *, degrees: bool = False) -> DondersFit:
         n_samples=n,
         units="deg" if degrees else "tan(theta/2)",
     )
+
+
+def torsion_on_surface(coefficients, n) -> np.ndarray:
+    """Torsion ``t = tan(psi/2)`` that puts the rotation pointing along ``n`` on eq 9.
+
+    Every rotation pointing along ``n`` is ``r(t) = (t, a_y + t a_z, a_z - t a_y)``
+    with ``a`` the Listing rotation vector of ``n``
+    (:func:`~armposture.wrist.pointing.rotvec_with_torsion`). Substituting in
+    eq 9 gives ``d2 t^2 + (d1 - 1) t + d0 = 0``; the root of smallest ``|t|`` is
+    returned (computed in the cancellation-free form ``2 d0 / (1 - d1 + sqrt(D))``).
+
+    Args:
+        coefficients: ``C1..C6``, shape ``(6,)`` or ``(..., 6)`` broadcastable
+            with ``n``'s batch.
+        n: pointing vectors, shape ``(..., 3)``.
+
+    Returns:
+        ``tan(psi/2)``, shape ``(...)``.
+
+    Raises:
+        SingularConfigurationError: where no rotation pointing along ``n`` lies
+            on the surface (negative discriminant).
+    """
+    from ..exceptions import SingularConfigurationError
+    from .pointing import listing_rotvec
+
+    C = np.asarray(coefficients, float)
+    a = listing_rotvec(n)
+    ay, az = a[..., 1], a[..., 2]
+    c1, c2, c3, c4, c5, c6 = np.moveaxis(C, -1, 0)
+    d0 = c1 + c2 * ay + c3 * az + c4 * ay * ay + 2 * c5 * ay * az + c6 * az * az
+    d1 = c2 * az - c3 * ay + 2 * c4 * ay * az + 2 * c5 * (az * az - ay * ay) - 2 * c6 * ay * az
+    d2 = c4 * az * az - 2 * c5 * ay * az + c6 * ay * ay
+    disc = (1.0 - d1) ** 2 - 4.0 * d2 * d0
+    if np.any(disc < 0):
+        raise SingularConfigurationError(
+            f"{int(np.count_nonzero(disc < 0))} pointing direction(s) have no rotation on this "
+            "Donders surface (the surface curves away from the torsion family there)."
+        )
+    return 2.0 * d0 / ((1.0 - d1) + np.sqrt(disc))
