@@ -1,4 +1,13 @@
-"""``armposture reaching``: not implemented yet (placeholder registered by the CLI skeleton)."""
+"""``armposture reaching``: the reaching study (simulated protocol, or recordings).
+
+Without ``--recording`` it simulates the protocol of paper 004 section 4 (clearly
+labelled SIMULATED) and writes the section 5 statistics as CSV/JSON tables and PNG
+figures to ``-o DIR``. With ``--recording FILE`` (C3D, TRC or CSV of markers; one
+of the presets of :data:`armposture.mocap.PRESETS` chosen with ``--markers``) it
+computes joint centres, the measured swivel angle per frame, the segment lengths,
+Criterion I and II and their errors, and the consistency at repeated hand
+positions (:mod:`armposture.mocap.analysis`).
+"""
 
 from __future__ import annotations
 
@@ -7,11 +16,57 @@ import argparse
 
 def add_parser(subparsers: argparse._SubParsersAction) -> None:
     """Register the ``reaching`` subcommand."""
-    p = subparsers.add_parser("reaching", help="(not implemented yet)")
+    p = subparsers.add_parser(
+        "reaching",
+        help="posture statistics of the reaching protocol (simulated) or of recordings",
+        description=__doc__,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    p.add_argument("-o", "--out", required=True, help="output folder")
+    p.add_argument("--quick", action="store_true",
+                   help="small version (2 subjects, 1 repeat; recordings: first 200 frames)")
+    p.add_argument("--seed", type=int, default=0, help="seed of the simulation (default 0)")
+    p.add_argument("--recording", nargs="+", metavar="FILE", default=None,
+                   help="marker recordings to analyse instead of the simulation")
+    p.add_argument("--markers", default=None,
+                   help="marker map preset for the recordings (default: guessed from the "
+                        "marker names)")
+    p.add_argument("--no-criterion-two", action="store_true",
+                   help="skip Criterion II (slow: about a millisecond per sample)")
     p.set_defaults(func=run)
 
 
 def run(args: argparse.Namespace) -> int:
-    """Placeholder: report that the subcommand is not implemented."""
-    print("armposture reaching: not implemented yet")
-    return 1
+    """Run the study and print where the outputs are."""
+    from pathlib import Path
+
+    out = Path(args.out)
+    if args.recording:
+        from ..mocap.analysis import analyse_recording_file
+
+        for path in args.recording:
+            result = analyse_recording_file(
+                path, out / Path(path).stem, preset=args.markers, quick=args.quick,
+                criterion_two=not args.no_criterion_two,
+            )
+            print(result.text())
+        print(f"armposture reaching: outputs in {out}")
+        return 0
+    from ..reaching.study import run_study, summary_dict
+
+    analysis, tables, figures = run_study(out, quick=args.quick, seed=args.seed,
+                                          progress=lambda m: print(m, flush=True),
+                                          criterion_two=not args.no_criterion_two)
+    s = summary_dict(analysis)
+    print(s["data"])
+    for key in ("measured", "criterion_one", "criterion_two", "combined"):
+        if f"{key}_median_deg" in s:
+            med = s[f"{key}_median_deg"]
+            mx = s[f"{key}_max_deg"]
+            print(f"  {key:14s} posture difference: median per subject "
+                  f"{', '.join(f'{v:.2f}' for v in med.values())} deg; "
+                  f"max {', '.join(f'{v:.2f}' for v in mx.values())} deg")
+    for note in analysis.notes:
+        print(f"  note: {note}")
+    print(f"armposture reaching: {len(tables)} tables and {len(figures)} figures in {out}")
+    return 0

@@ -41,9 +41,12 @@ def criterion_one_swivels(
     return out
 
 
-def _clip_into(phi: float, intervals) -> float:
+def _clip_into(phi: float, feasible) -> float:
+    """``phi`` if feasible, else the nearest feasible angle (on the circle)."""
+    if hasattr(feasible, "nearest"):  # armposture.feasible.SwivelSet
+        return float(phi) if bool(feasible.contains(phi)) else float(feasible.nearest(phi))
     best, dist = phi, np.inf
-    for lo, hi in intervals:
+    for lo, hi in feasible:
         if lo <= phi <= hi:
             return phi
         for edge in (lo, hi):

@@ -148,8 +148,9 @@ def estimate(trials: Sequence[Trial], subjects: Sequence[SubjectModel], *,
         try:
             arms = {s.name: _arm_for(s) for s in subjects}
             two, failures = criterion_two_swivels(trials, arms, progress=progress)
-        except (ImportError, AttributeError) as exc:
-            notes.append(f"Criterion II not available in this build: {exc}")
+        except Exception as exc:  # noqa: BLE001 - an integration gap is reported, not hidden
+            notes.append(f"Criterion II not available in this build "
+                         f"({type(exc).__name__}: {exc}); its statistics are missing")
         else:
             sw["criterion_two"] = two
             sw["combined"] = combined_swivels(sw["criterion_one"], two)

@@ -1,0 +1,520 @@
+"""From a marker recording to swivel angles, criterion predictions, errors and consistency.
+
+:func:`analyse_recording` runs, in order, and reports every step:
+
+1. **Gaps**: every NaN gap of the markers the map reads is reported; interior gaps
+   up to ``max_gap_s`` (0.25 s by default) are filled by cubic spline
+   (:func:`armposture.mocap.gaps.fill_gaps`), longer gaps stay NaN and the frames
+   they touch are counted and excluded from the statistics.
+2. **Joint centres** from the marker map, expressed in the arm's base frame (thorax
+   frame from markers when the map has one, else the declared lab axes).
+3. **Segment lengths** (upper arm, forearm) and their constancy.
+4. **Measured swivel angle** per frame (:func:`armposture.swivel_angle`, reference
+   ``(0, 0, -1)`` in the base frame).
+5. **Criterion I** per frame (closed form), virtual target at the centroid of the
+   head markers when the map has them, else the mouth relative to the shoulder
+   from a stature of ``height`` (1.75 m by default).
+6. **Criterion II** on every run of finite frames of at least ``min_run`` samples,
+   started from the measured swivel at the run's first frame, on an EXO-UL7 arm with
+   the recording's mean upper-arm length and a forearm long enough to reach every
+   measured wrist (the skin-marker "forearm" stretches; ``L2 = max(mean, max|W - S| -
+   L1 + 2 mm)``). Gravity is taken along ``-z`` of the base frame: with a thorax
+   frame, a leaning trunk tilts gravity in the model (noted in the report).
+7. **Errors**: RMS and mean of ``estimate - measured`` (wrapped), p_TJ (slope of
+   measured on estimated) over the recording and per movement cycle.
+8. **Consistency at repeated hand positions** for cyclic recordings (the push
+   strokes of wheelchair propulsion): cycles are cut at the minima of the wrist's
+   first principal coordinate; four reference hand positions are taken on the mean
+   cycle (phases 1/8, 3/8, 5/8, 7/8); in each cycle the frame whose wrist is
+   nearest to a reference position (within ``position_tolerance``, 3 cm) gives one
+   posture; the spread (SD, range) of those postures across cycles is the
+   consistency, for the measured swivel angle and each criterion.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+import math
+import os
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from ..exceptions import ArmPostureError, InputError
+from ..io_utils import atomic_write_bytes, atomic_write_text
+from .gaps import GapReport, fill_gaps
+from .joint_centres import PRESETS, ArmMarkerMap, JointCentres, joint_centres
+from .recording import Recording
+from .segments import SegmentLengthStats, segment_length_stats
+
+__all__ = [
+    "RecordingAnalysis",
+    "analyse_recording",
+    "analyse_recording_file",
+    "guess_preset",
+    "finite_runs",
+    "cycles_from_wrist",
+    "repeated_position_consistency",
+]
+
+
+def _wrap(x):
+    return -((-np.asarray(x) + np.pi) % (2.0 * np.pi) - np.pi)
+
+
+@dataclass
+class RecordingAnalysis:
+    """Everything :func:`analyse_recording` computed (angles [rad], lengths [m]).
+
+    Attributes:
+        source: the recording's file.
+        preset: marker map used.
+        rate: sampling rate [Hz].
+        time: shape ``(frames,)`` [s].
+        centres: joint centres (lab frame) and the base-frame rotation.
+        base: ``{"elbow", "wrist", ("head")}`` in the base frame, ``(frames, 3)``.
+        gaps: the gap report (after filling).
+        segments: upper-arm and forearm length statistics.
+        swivel: source -> ``(frames,)`` [rad]: ``"measured"``, ``"criterion_one"``,
+            ``"criterion_two"`` (NaN outside the runs it covered).
+        errors: estimator -> {"rms_deg", "mean_deg", "p_TJ", "frames"}.
+        cycles: list of ``(start, stop)`` frame ranges of the movement cycles.
+        cycle_slopes: estimator -> p_TJ per cycle.
+        consistency: rows of the repeated-position consistency table.
+        notes: what the reader must know.
+    """
+
+    source: str
+    preset: str
+    rate: float
+    time: np.ndarray
+    centres: JointCentres
+    base: dict[str, np.ndarray]
+    gaps: GapReport
+    segments: dict[str, SegmentLengthStats]
+    swivel: dict[str, np.ndarray]
+    errors: dict[str, dict[str, float]] = field(default_factory=dict)
+    cycles: list[tuple[int, int]] = field(default_factory=list)
+    cycle_slopes: dict[str, list[float]] = field(default_factory=dict)
+    consistency: list[dict[str, object]] = field(default_factory=list)
+    notes: list[str] = field(default_factory=list)
+
+    def summary(self) -> dict[str, object]:
+        """Headline numbers as a JSON-ready dict (degrees, millimetres)."""
+        meas = self.swivel["measured"]
+        ok = np.isfinite(meas)
+        out: dict[str, object] = {
+            "source": self.source,
+            "preset": self.preset,
+            "frames": int(meas.size),
+            "frames_with_swivel": int(ok.sum()),
+            "rate_hz": self.rate,
+            "base_frame": self.centres.info.get("base_frame", ""),
+            "shoulder": self.centres.info.get("shoulder", ""),
+            "measured_swivel_deg": {
+                "mean": _r(np.degrees(np.nanmean(meas))),
+                "sd": _r(np.degrees(np.nanstd(meas))),
+                "min": _r(np.degrees(np.nanmin(meas))),
+                "max": _r(np.degrees(np.nanmax(meas))),
+            } if ok.any() else {},
+            "segments_mm": {
+                k: {"mean": _r(1e3 * s.mean), "sd": _r(1e3 * s.sd), "min": _r(1e3 * s.minimum),
+                    "max": _r(1e3 * s.maximum), "cv_percent": _r(s.cv_percent)}
+                for k, s in self.segments.items()
+            },
+            "errors": self.errors,
+            "cycles": len(self.cycles),
+            "cycle_p_TJ_median": {
+                k: _r(float(np.nanmedian(v))) if np.isfinite(v).any() else None
+                for k, v in self.cycle_slopes.items()
+            },
+            "consistency": self.consistency,
+            "gaps": [r for r in self.gaps.summary_rows() if r["missing"]],
+            "notes": self.notes,
+        }
+        return out
+
+    def text(self) -> str:
+        """A short human-readable report."""
+        s = self.summary()
+        lines = [f"{Path(self.source).name} ({self.preset}), {s['frames']} frames at "
+                 f"{self.rate:.4g} Hz; base frame: {s['base_frame']}"]
+        for k, seg in s["segments_mm"].items():
+            lines.append(f"  {k}: {seg['mean']:.1f} +- {seg['sd']:.1f} mm "
+                         f"({seg['min']:.0f}-{seg['max']:.0f}, CV {seg['cv_percent']:.1f} %)")
+        if s["measured_swivel_deg"]:
+            m = s["measured_swivel_deg"]
+            lines.append(f"  measured swivel: mean {m['mean']:.1f}, SD {m['sd']:.1f}, range "
+                         f"{m['min']:.1f} to {m['max']:.1f} deg over {s['frames_with_swivel']} "
+                         "frames")
+        for k, e in self.errors.items():
+            lines.append(f"  {k}: RMS error {e['rms_deg']:.1f} deg, mean error "
+                         f"{e['mean_deg']:+.1f} deg, p_TJ {e['p_TJ']:.2f} ({e['frames']} frames)")
+        if self.cycles:
+            lines.append(f"  {len(self.cycles)} cycles; median p_TJ per cycle: "
+                         + ", ".join(f"{k} {v}" for k, v in s["cycle_p_TJ_median"].items()))
+            for row in self.consistency:
+                lines.append(
+                    f"  hand position {row['position']} ({row['cycles_matched']} cycles, wrist "
+                    f"within {row['median_distance_mm']:.0f} mm): SD measured "
+                    f"{row.get('measured_sd_deg', float('nan')):.1f} deg"
+                    + "".join(f", {k} {row.get(f'{k}_sd_deg', float('nan')):.1f}"
+                              for k in ("criterion_one", "criterion_two")
+                              if f"{k}_sd_deg" in row))
+        for n in self.notes:
+            lines.append(f"  note: {n}")
+        return "\n".join(lines)
+
+    def write(self, out_dir: str | os.PathLike[str]) -> dict[str, Path]:
+        """Write the per-frame CSV, the JSON summary and a PNG figure (atomically)."""
+        out = Path(out_dir)
+        out.mkdir(parents=True, exist_ok=True)
+        buf = io.StringIO()
+        w = csv.writer(buf)
+        cols = [k for k in ("measured", "criterion_one", "criterion_two") if k in self.swivel]
+        w.writerow(["time_s", "elbow_x", "elbow_y", "elbow_z", "wrist_x", "wrist_y", "wrist_z"]
+                   + [f"{k}_swivel_deg" for k in cols])
+        e, wr = self.base["elbow"], self.base["wrist"]
+        for i, t in enumerate(self.time):
+            w.writerow([f"{t:.4f}"] + [f"{v:.5f}" for v in (*e[i], *wr[i])]
+                       + [f"{math.degrees(self.swivel[k][i]):.3f}" for k in cols])
+        files = {"frames": out / "frames.csv", "summary": out / "summary.json",
+                 "figure": out / "swivel.png"}
+        atomic_write_text(files["frames"], buf.getvalue())
+        atomic_write_text(files["summary"], json.dumps(self.summary(), indent=2, default=str))
+        self._figure(files["figure"])
+        return files
+
+    def _figure(self, path: Path) -> None:
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+
+        fig, (a, b) = plt.subplots(2, 1, figsize=(8, 5), sharex=True)
+        for k, sw in self.swivel.items():
+            a.plot(self.time, np.degrees(sw), label=k, lw=1)
+        for s0, _ in self.cycles:
+            a.axvline(self.time[s0], color="0.8", lw=0.5)
+        a.set_ylabel("swivel [deg]")
+        a.legend(fontsize=7)
+        from .segments import segment_lengths
+
+        c = self.centres
+        b.plot(self.time, 1e3 * segment_lengths(c.shoulder, c.elbow), label="upper arm")
+        b.plot(self.time, 1e3 * segment_lengths(c.elbow, c.wrist), label="forearm")
+        b.set_ylabel("length [mm]")
+        b.set_xlabel("time [s]")
+        b.legend(fontsize=7)
+        a.set_title(f"{Path(self.source).name} ({self.preset})", fontsize=9)
+        fig.tight_layout()
+        bio = io.BytesIO()
+        fig.savefig(bio, format="png", dpi=100)
+        plt.close(fig)
+        atomic_write_bytes(path, bio.getvalue())
+
+
+def _r(x: float, nd: int = 3) -> float:
+    return round(float(x), nd) if math.isfinite(float(x)) else float("nan")
+
+
+def guess_preset(recording: Recording) -> str:
+    """The preset of :data:`PRESETS` whose markers are all in the recording.
+
+    Raises:
+        InputError: none or several match.
+    """
+    names = set(recording.markers)
+    hits = [k for k, m in PRESETS.items() if set(m.required_markers()) <= names]
+    if len(hits) != 1:
+        raise InputError(
+            f"cannot guess the marker map of {recording.source}: "
+            f"{'several match: ' + ', '.join(hits) if hits else 'no preset matches'}; "
+            f"pass one of {', '.join(PRESETS)}"
+        )
+    return hits[0]
+
+
+def finite_runs(mask: np.ndarray, min_length: int) -> list[tuple[int, int]]:
+    """``(start, stop)`` of the runs of True of at least ``min_length`` samples."""
+    edges = np.diff(np.concatenate([[0], mask.astype(np.int8), [0]]))
+    starts, stops = np.flatnonzero(edges == 1), np.flatnonzero(edges == -1)
+    return [(int(a), int(b)) for a, b in zip(starts, stops, strict=True) if b - a >= min_length]
+
+
+def cycles_from_wrist(wrist: np.ndarray, rate: float, *, min_period_s: float = 0.4
+                      ) -> list[tuple[int, int]]:
+    """Movement cycles: between successive minima of the wrist's first principal coordinate.
+
+    Args:
+        wrist: shape ``(frames, 3)`` [m] (NaN allowed; ignored for the axis).
+        rate: sampling rate [Hz].
+        min_period_s: minima closer than this are merged [s].
+
+    Returns:
+        Frame ranges ``(start, stop)`` of complete cycles (possibly empty).
+    """
+    from scipy.signal import find_peaks
+
+    ok = np.all(np.isfinite(wrist), axis=1)
+    if ok.sum() < 10:
+        return []
+    centred = wrist[ok] - wrist[ok].mean(axis=0)
+    _, _, vt = np.linalg.svd(centred, full_matrices=False)
+    pc = np.full(len(wrist), np.nan)
+    pc[ok] = centred @ vt[0]
+    filled = np.interp(np.arange(len(pc)), np.flatnonzero(ok), pc[ok])
+    prominence = 0.3 * float(np.nanstd(filled))
+    minima, _ = find_peaks(-filled, distance=max(1, int(min_period_s * rate)),
+                           prominence=prominence)
+    return [(int(a), int(b)) for a, b in zip(minima[:-1], minima[1:], strict=True)]
+
+
+def repeated_position_consistency(
+    wrist: np.ndarray,
+    swivels: dict[str, np.ndarray],
+    cycles: list[tuple[int, int]],
+    *,
+    phases: tuple[float, ...] = (0.125, 0.375, 0.625, 0.875),
+    position_tolerance: float = 0.03,
+) -> list[dict[str, object]]:
+    """Spread of the swivel angle at repeated hand positions across cycles.
+
+    Args:
+        wrist: shape ``(frames, 3)`` [m].
+        swivels: source -> ``(frames,)`` [rad].
+        cycles: from :func:`cycles_from_wrist`.
+        phases: where on the mean cycle the reference positions are taken.
+        position_tolerance: a cycle counts only if its wrist passes within this
+            distance of the reference position [m].
+
+    Returns:
+        One row per reference position: matched cycles, median wrist distance [mm],
+        mean, SD and range of each source's swivel angle [deg] at those frames.
+    """
+    if len(cycles) < 3:
+        return []
+    # Mean cycle by phase resampling.
+    grid = np.linspace(0.0, 1.0, 101)
+    paths = []
+    for a, b in cycles:
+        seg = wrist[a:b + 1]
+        ok = np.all(np.isfinite(seg), axis=1)
+        if ok.sum() < 5:
+            continue
+        ph = np.linspace(0.0, 1.0, len(seg))[ok]
+        paths.append(np.stack([np.interp(grid, ph, seg[ok, k]) for k in range(3)], axis=1))
+    if len(paths) < 3:
+        return []
+    mean_path = np.mean(paths, axis=0)
+    rows = []
+    for phase in phases:
+        ref = mean_path[int(round(phase * 100))]
+        idx, dist = [], []
+        for a, b in cycles:
+            d = np.linalg.norm(wrist[a:b] - ref, axis=1)
+            if not np.isfinite(d).any():
+                continue
+            j = int(np.nanargmin(d))
+            if d[j] <= position_tolerance and np.isfinite(swivels["measured"][a + j]):
+                idx.append(a + j)
+                dist.append(d[j])
+        row: dict[str, object] = {
+            "position": f"phase {phase:.3f}",
+            "wrist_x": _r(ref[0]), "wrist_y": _r(ref[1]), "wrist_z": _r(ref[2]),
+            "cycles_matched": len(idx),
+            "median_distance_mm": _r(1e3 * float(np.median(dist))) if dist else float("nan"),
+        }
+        for k, sw in swivels.items():
+            vals = sw[idx] if idx else np.array([])
+            vals = vals[np.isfinite(vals)]
+            if vals.size >= 2:
+                ref_angle = np.arctan2(np.sin(vals).mean(), np.cos(vals).mean())
+                dev = _wrap(vals - ref_angle)
+                row[f"{k}_mean_deg"] = _r(math.degrees(ref_angle))
+                row[f"{k}_sd_deg"] = _r(math.degrees(float(np.std(dev, ddof=1))))
+                row[f"{k}_range_deg"] = _r(math.degrees(float(np.ptp(dev))))
+        rows.append(row)
+    return rows
+
+
+def _slope(m: np.ndarray, e: np.ndarray) -> float:
+    from ..reaching.statistics import trajectory_slope
+
+    try:
+        return trajectory_slope(m, e)
+    except ArmPostureError:
+        return math.nan
+
+
+def analyse_recording(
+    recording: Recording,
+    preset: str | ArmMarkerMap | None = None,
+    *,
+    max_gap_s: float = 0.25,
+    height: float = 1.75,
+    body_mass: float = 75.0,
+    criterion_two: bool = True,
+    min_run: int = 20,
+    max_frames: int | None = None,
+) -> RecordingAnalysis:
+    """Swivel angles, criteria, errors and consistency of one recording.
+
+    Args:
+        recording: the recording (any units; markers are in metres).
+        preset: marker map (name in :data:`PRESETS`, a map, or None to guess).
+        max_gap_s: longest gap filled by spline [s].
+        height: stature for the mouth target when the map has no head markers [m].
+        body_mass: body mass of the Criterion II arm model [kg].
+        criterion_two: run Criterion II (about a millisecond per frame).
+        min_run: shortest run of finite frames given to Criterion II.
+        max_frames: analyse only the first frames (quick runs).
+
+    Returns:
+        The analysis (see :class:`RecordingAnalysis`).
+    """
+    from ..criteria import criterion_one, mouth_target
+    from ..swivel import swivel_angle
+
+    if max_frames is not None:
+        recording = recording.with_markers(
+            {k: v[:max_frames] for k, v in recording.markers.items()},
+            note=f"first {max_frames} frames only")
+    name = preset if isinstance(preset, str) else (preset.name if preset else None)
+    mapping = PRESETS[name] if isinstance(preset, str) else preset
+    if mapping is None:
+        name = guess_preset(recording)
+        mapping = PRESETS[name]
+    notes: list[str] = []
+    used = recording.select(list(mapping.required_markers()))
+    filled, report = fill_gaps(used, max_gap_frames=int(round(max_gap_s * recording.rate)))
+    centres = joint_centres(filled, mapping)
+    base = centres.in_base_frame()
+    n = recording.n_frames
+    segs = {
+        "upper_arm": segment_length_stats("upper_arm", centres.shoulder, centres.elbow),
+        "forearm": segment_length_stats("forearm", centres.elbow, centres.wrist),
+    }
+    e, w = base["elbow"], base["wrist"]
+    ok = np.all(np.isfinite(e), axis=1) & np.all(np.isfinite(w), axis=1)
+    if "head" in base:
+        target = base["head"]
+        ok &= np.all(np.isfinite(target), axis=1)
+        tsource = "centroid of the head markers"
+    else:
+        target = np.broadcast_to(mouth_target(height, mapping.side), (n, 3))
+        tsource = f"mouth relative to the shoulder for a stature of {height} m"
+    if (~ok).any():
+        notes.append(f"{int((~ok).sum())} of {n} frames have a joint centre or the target "
+                     "missing after gap filling: swivel angles there are NaN")
+    origin = np.zeros(3)
+    meas = np.full(n, np.nan)
+    one = np.full(n, np.nan)
+    if ok.any():
+        phi, degenerate = swivel_angle(origin, e[ok], w[ok], return_degenerate=True)
+        phi = np.where(degenerate, np.nan, phi)
+        meas[ok] = phi
+        if degenerate.any():
+            notes.append(f"{int(degenerate.sum())} frames with a straight arm (swivel undefined)")
+        one[ok] = criterion_one(origin, w[ok], target[ok])
+    swivel = {"measured": meas, "criterion_one": one}
+    notes.append(f"Criterion I virtual target: {tsource}")
+
+    if criterion_two:
+        two, msg = _criterion_two(w, meas, recording.rate, segs, body_mass, height, min_run)
+        swivel["criterion_two"] = two
+        notes.extend(msg)
+        if centres.info.get("base_frame", "").startswith("thorax"):
+            notes.append("Criterion II assumes gravity along -z of the base frame; the base "
+                         "frame follows the thorax, so trunk lean tilts gravity in the model")
+
+    errors = {}
+    for k in ("criterion_one", "criterion_two"):
+        if k not in swivel:
+            continue
+        both = np.isfinite(meas) & np.isfinite(swivel[k])
+        if both.sum() < 3:
+            continue
+        d = _wrap(swivel[k][both] - meas[both])
+        errors[k] = {"rms_deg": _r(math.degrees(float(np.sqrt(np.mean(d * d))))),
+                     "mean_deg": _r(math.degrees(float(np.mean(d)))),
+                     "p_TJ": _r(_slope(meas[both], swivel[k][both])),
+                     "frames": int(both.sum())}
+    cycles = cycles_from_wrist(w, recording.rate)
+    cycle_slopes = {
+        k: [_slope(meas[a:b], swivel[k][a:b]) for a, b in cycles]
+        for k in swivel if k != "measured"
+    }
+    consistency = repeated_position_consistency(w, swivel, cycles)
+    return RecordingAnalysis(
+        recording.source, name, recording.rate, recording.time, centres, base, report, segs,
+        swivel, errors, cycles, cycle_slopes, consistency, notes + [mapping.notes],
+    )
+
+
+def _criterion_two(w, meas, rate, segs, body_mass, height, min_run):
+    """Criterion II over the finite runs; returns (swivel, notes)."""
+    from ..arm import load_exo_ul7
+    from ..criteria.criterion_two import criterion_two
+
+    n = len(meas)
+    out = np.full(n, np.nan)
+    notes: list[str] = []
+    l1 = segs["upper_arm"].mean
+    reach = float(np.nanmax(np.linalg.norm(w, axis=1)))
+    l2 = max(segs["forearm"].mean, reach - l1 + 0.002)
+    try:
+        arm = load_exo_ul7("right", body_mass=body_mass, height=height,
+                           upper_arm_length=l1, forearm_length=l2)
+    except Exception as exc:  # noqa: BLE001 - integration gap reported
+        return out, [f"Criterion II not available ({type(exc).__name__}: {exc})"]
+    ok = np.all(np.isfinite(w), axis=1) & np.isfinite(meas)
+    feasible = np.zeros(n, bool)
+    for i in np.flatnonzero(ok):
+        fs = arm.feasible_swivel(w[i])
+        feasible[i] = not getattr(fs, "empty", False)
+    if (ok & ~feasible).any():
+        notes.append(f"Criterion II: {int((ok & ~feasible).sum())} of {int(ok.sum())} frames have "
+                     "a wrist where no swivel angle respects the EXO-UL7 joint limits (in this "
+                     "base frame); Criterion II is NaN there")
+    runs = finite_runs(ok & feasible, min_run)
+    t = np.arange(n) / rate
+    failed = 0
+    for a, b in runs:
+        try:
+            fs = arm.feasible_swivel(w[a])
+            phi0 = float(meas[a])
+            if hasattr(fs, "nearest") and not bool(fs.contains(phi0)):
+                phi0 = float(fs.nearest(phi0))
+            res = criterion_two(arm, t[a:b], w[a:b], phi0)
+            out[a:b] = res.swivel
+        except ArmPostureError as exc:
+            failed += 1
+            notes.append(f"Criterion II failed on frames {a}-{b}: {exc}")
+        except Exception as exc:  # noqa: BLE001 - integration gap reported, not hidden
+            return out, [f"Criterion II not available ({type(exc).__name__}: {exc})"]
+    notes.append(f"Criterion II: arm L1 = {1e3 * l1:.0f} mm, L2 = {1e3 * l2:.0f} mm, "
+                 f"{len(runs) - failed} of {len(runs)} runs of finite frames, each started "
+                 "from the measured swivel at its first frame")
+    return out, notes
+
+
+def analyse_recording_file(path, out_dir, *, preset: str | None = None, quick: bool = False,
+                           criterion_two: bool = True) -> RecordingAnalysis:
+    """Read a C3D, TRC or CSV file, analyse it and write the outputs to ``out_dir``."""
+    from .c3d import read_c3d
+    from .csv import read_marker_csv
+    from .trc import read_trc
+
+    suffix = Path(path).suffix.lower()
+    readers = {".c3d": read_c3d, ".trc": read_trc, ".csv": read_marker_csv}
+    if suffix not in readers:
+        raise InputError(f"unknown recording type {suffix!r} ({path}); use .c3d, .trc or .csv")
+    rec = readers[suffix](path)
+    result = analyse_recording(rec, preset, criterion_two=criterion_two,
+                               max_frames=200 if quick else None)
+    result.write(out_dir)
+    return result
