@@ -147,6 +147,29 @@ def test_link_inertias_are_physical(arm):
         assert a + b >= c and a + c >= b and b + c >= a
 
 
+def test_principal_axes_are_anatomical_at_zero(arm):
+    """At q = 0 the link inertias, seen in the base frame, have the anatomical axes.
+
+    x (mediolateral): transverse moment, y (anteroposterior): sagittal, z (along the
+    hanging arm): longitudinal; the hand's palm faces medially at q = 0, so its two
+    transverse moments are swapped (sagittal about x, transverse about y).
+    """
+    side, _, model = arm
+    data = model.createData()
+    pin.framesForwardKinematics(model, data, np.zeros(7))
+    segs = segment_inertias(75.0, 1.75)
+    for link, name in ((3, "upper_arm"), (4, "forearm"), (7, "hand")):
+        rot = data.oMf[model.getFrameId(f"link{link}")].rotation
+        in_base = rot @ model.inertias[link].inertia @ rot.T
+        s = segs[name]
+        if name == "hand":
+            expected = np.diag([s.inertia_sagittal, s.inertia_transverse, s.inertia_longitudinal])
+        else:
+            expected = np.diag([s.inertia_transverse, s.inertia_sagittal, s.inertia_longitudinal])
+        # The links are aligned with the base axes to ~1e-4 rad at q = 0.
+        np.testing.assert_allclose(in_base, expected, atol=1e-3 * expected.max())
+
+
 def test_gravity_torque_of_horizontal_forearm_is_m_g_r(arm):
     """Elbow flexed 90 deg, upper arm hanging: the elbow holds forearm + hand horizontally."""
     side, _, model = arm

@@ -40,6 +40,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..exceptions import ModelError
 from ..io_utils import atomic_write_text
 from .anthropometry import (
     SegmentInertia,
@@ -219,8 +220,11 @@ def _diagonal_inertia(
         2: seg.inertia_longitudinal,
     }
     nearest = [int(np.argmax(np.abs(link_rotation_at_zero[:, k]))) for k in range(3)]
-    if sorted(nearest) != [0, 1, 2]:  # pragma: no cover - a wrong DH table would land here
-        raise RuntimeError("link axes are not aligned with the base axes at q = 0")
+    if sorted(nearest) != [0, 1, 2]:  # pragma: no cover - only a wrong DH table lands here
+        raise ModelError(
+            f"the link axes are not aligned with the base axes at q = 0 (nearest {nearest}); "
+            "the principal axes of the segment inertia cannot be assigned."
+        )
     return tuple(by_base_axis[b] for b in nearest)  # type: ignore[return-value]
 
 
@@ -385,18 +389,41 @@ def _rotation_z_to(direction: np.ndarray) -> np.ndarray:
     return np.column_stack([x, y, z])
 
 
-def write_exo_ul7_urdf(path: str | os.PathLike[str], side: str = "right", **kwargs) -> Path:
+def write_exo_ul7_urdf(
+    path: str | os.PathLike[str],
+    side: str = "right",
+    *,
+    body_mass: float = DEFAULT_BODY_MASS,
+    height: float = DEFAULT_HEIGHT,
+    upper_arm_length: float | None = None,
+    forearm_length: float | None = None,
+    sex: str = DEFAULT_SEX,
+) -> Path:
     """Write :func:`exo_ul7_urdf` to ``path`` atomically and return the path.
 
+    The text is generated before the file is opened, so a bad argument leaves
+    ``path`` untouched.
+
     Args:
-        path: output file.
+        path: output file (parent folders are created).
         side: ``"right"`` or ``"left"``.
-        **kwargs: keyword arguments of :func:`exo_ul7_urdf`.
+        body_mass: [kg].
+        height: [m].
+        upper_arm_length: L1 [m]; None to scale from height.
+        forearm_length: L2 [m]; None to scale from height.
+        sex: ``"male"`` or ``"female"``.
 
     Returns:
         ``path`` as a :class:`~pathlib.Path`.
     """
-    text = exo_ul7_urdf(side, **kwargs)
+    text = exo_ul7_urdf(
+        side,
+        body_mass=body_mass,
+        height=height,
+        upper_arm_length=upper_arm_length,
+        forearm_length=forearm_length,
+        sex=sex,
+    )
     path = Path(path)
     atomic_write_text(path, text)
     return path
