@@ -1,17 +1,67 @@
-"""``armposture drawing``: not implemented yet (placeholder registered by the CLI skeleton)."""
+"""``armposture drawing``: the Soechting-Terzuolo drawing study and its inverse.
+
+Runs the simulation of Figs 8-11 (24^3 phase combinations x 100 random draws; a
+30 degree grid x 20 draws with ``--quick``) and the inverse (requested planes to
+EXO-UL7 joint trajectories), and writes CSV/JSON tables and PNG figures in ``-o DIR``.
+"""
 
 from __future__ import annotations
 
 import argparse
+import sys
 
 
 def add_parser(subparsers: argparse._SubParsersAction) -> None:
     """Register the ``drawing`` subcommand."""
-    p = subparsers.add_parser("drawing", help="(not implemented yet)")
+    p = subparsers.add_parser(
+        "drawing",
+        help="drawing movements: simulation of Figs 8-11 and the inverse to EXO-UL7 joints",
+        description=__doc__,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    p.add_argument("-o", "--out", required=True, metavar="DIR", help="output folder")
+    p.add_argument("--quick", action="store_true", help="small version (a few seconds)")
+    p.add_argument("--seed", type=int, default=0, help="seed of the random draws (default 0)")
+    p.add_argument("--side", choices=("right", "left"), default="right",
+                   help="drawing arm for the inverse (default right)")
     p.set_defaults(func=run)
 
 
 def run(args: argparse.Namespace) -> int:
-    """Placeholder: report that the subcommand is not implemented."""
-    print("armposture drawing: not implemented yet")
-    return 1
+    """Run the study and the inverse; print the main numbers."""
+    from pathlib import Path
+
+    from ..drawing.inverse import run_inverse_study
+    from ..drawing.study import PAPER_FIG8_DEG, run_study
+
+    out = Path(args.out)
+
+    def say(msg: str) -> None:
+        print(msg, file=sys.stderr)
+
+    sr = run_study(out, quick=args.quick, seed=args.seed, progress=say)
+    inv = run_inverse_study(out, quick=args.quick, side=args.side, progress=say)
+    m = sr.metrics
+    print(f"mean |Psi|, beta 180 deg out of phase: "
+          f"{m['fig8_mean_abs_elevation_out_of_phase_deg']:.1f} deg "
+          f"(paper {PAPER_FIG8_DEG['out_of_phase']:g})")
+    print(f"mean |Psi|, beta in phase:             "
+          f"{m['fig8_mean_abs_elevation_in_phase_deg']:.1f} deg "
+          f"(paper {PAPER_FIG8_DEG['in_phase']:g})")
+    print(f"mean |chi| same / opposite yaw half-cycles (beta 180): "
+          f"{m['fig9_same_sign_mean_abs_azimuth_out_of_phase_deg']:.1f} / "
+          f"{m['fig9_opposite_sign_mean_abs_azimuth_out_of_phase_deg']:.1f} deg")
+    print(f"r(delta3, slant), beta 180 / in phase: {m['fig11_r_out_of_phase']:.3f} / "
+          f"{m['fig11_r_in_phase']:.3f}")
+    im = inv.metrics
+    print(f"inverse: largest plane error for |Psi| < 45 deg: "
+          f"{im['inverse_max_plane_error_low_deg']:.3g} deg "
+          f"(rules alone: median {im['inverse_median_rules_plane_error_low_deg']:.1f}, "
+          f"max {im['inverse_max_rules_plane_error_low_deg']:.1f} deg); "
+          f"{int(im['inverse_requests_with_limit_rejections'])} of "
+          f"{int(im['inverse_requests'])} requests with postures outside the joint limits")
+    for path, _ in sr.figures:
+        print(f"wrote {path}")
+    for path in list(sr.tables.values()) + list(inv.tables.values()):
+        print(f"wrote {path}")
+    return 0

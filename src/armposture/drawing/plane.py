@@ -114,7 +114,7 @@ def slant_from_fundamentals(coefficients: np.ndarray, rotation: np.ndarray) -> n
 
     Args:
         coefficients: complex fundamental ``a - i b`` of X, Y, Z (ST frame), shape
-            ``(..., 3)``, as returned by :func:`~armposture.drawing.fourier.fundamental_coefficients`.
+            ``(..., 3)``, as from :func:`.fourier.fundamental_coefficients`.
         rotation: :func:`primed_from_st`, shape ``(..., 3, 3)``.
 
     Returns:

@@ -27,6 +27,7 @@ from __future__ import annotations
 import csv
 import io
 import json
+import warnings
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -55,6 +56,19 @@ __all__ = [
 PAPER_FIG8_DEG = {"out_of_phase": 17.0, "in_phase": 49.0}
 
 
+def _quiet(func: Any) -> Any:
+    """Run a NumPy nan-reduction without the 'Mean of empty slice' warning.
+
+    The empty slices are the degenerate phase combinations (no plane), which stay NaN.
+    """
+    def wrapped(*args: Any, **kwargs: Any) -> Any:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", RuntimeWarning)
+            return func(*args, **kwargs)
+
+    return wrapped
+
+
 def _index(result: SimulationResult, lag_deg: float) -> int:
     deg = np.rad2deg(result.phases)
     i = int(np.argmin(np.abs(((deg - lag_deg + 180.0) % 360.0) - 180.0)))
@@ -67,6 +81,7 @@ def _wrap(x: np.ndarray) -> np.ndarray:
     return (x + np.pi) % (2.0 * np.pi) - np.pi
 
 
+@_quiet
 def _axial_mean_sd(chi: np.ndarray, axis: Any) -> tuple[np.ndarray, np.ndarray]:
     z = np.exp(2j * chi)
     with np.errstate(invalid="ignore"):
@@ -75,11 +90,13 @@ def _axial_mean_sd(chi: np.ndarray, axis: Any) -> tuple[np.ndarray, np.ndarray]:
     return np.angle(m) / 2.0, np.sqrt(-2.0 * np.log(r)) / 2.0
 
 
+@_quiet
 def _circular_mean(x: np.ndarray, axis: Any) -> np.ndarray:
     with np.errstate(invalid="ignore"):
         return np.angle(np.nanmean(np.exp(1j * x), axis=axis))
 
 
+@_quiet
 def fig8_statistics(result: SimulationResult) -> dict[str, np.ndarray]:
     """Mean and SD of ``|Psi|`` against the lag of ``beta`` behind ``theta`` (Fig 8).
 
@@ -97,6 +114,7 @@ def fig8_statistics(result: SimulationResult) -> dict[str, np.ndarray]:
         }
 
 
+@_quiet
 def fig9_maps(result: SimulationResult, delta2_deg: float) -> dict[str, np.ndarray]:
     """Azimuth over the yaw lags ``(delta1, delta3)`` for one lag of ``beta`` (Fig 9).
 
@@ -112,6 +130,7 @@ def fig9_maps(result: SimulationResult, delta2_deg: float) -> dict[str, np.ndarr
             "axial_mean_azimuth_deg": np.rad2deg(axial)}
 
 
+@_quiet
 def fig10_curves(result: SimulationResult, delta3_deg: float,
                  delta2_deg: float = 180.0) -> dict[str, np.ndarray]:
     """Azimuth against the lag of ``eta`` for one lag of ``alpha`` (Fig 10).
@@ -128,6 +147,7 @@ def fig10_curves(result: SimulationResult, delta3_deg: float,
             "axial_sd_azimuth_deg": np.rad2deg(sd), "mean_abs_azimuth_deg": mabs}
 
 
+@_quiet
 def fig11_curves(result: SimulationResult, delta1_deg: Sequence[float] = (0, 60, 120, 180),
                  delta2_deg: float = 180.0) -> dict[str, np.ndarray]:
     """Circular mean slant against the lag of ``alpha``, one curve per lag of ``eta``.
@@ -154,6 +174,7 @@ def _pearson(x: np.ndarray, y: np.ndarray) -> float:
     return float(np.corrcoef(x[ok], y[ok])[0, 1])
 
 
+@_quiet
 def correlations(result: SimulationResult) -> dict[str, float]:
     """The relations the paper states for Figs 8-11, as numbers.
 
@@ -171,9 +192,9 @@ def correlations(result: SimulationResult) -> dict[str, float]:
         * ``fig11_r_*``: r between ``delta3`` and the mean slant (branch nearest the
           rule line), pooled over the ``eta`` lags 0, 60, 120, 180; ``fig11_rms_*``: RMS
           circular residual from ``sigma = delta3 - 180``; ``fig11_slope``: slant
-          degrees per degree of ``delta3``; ``fig11_eta_spread_*``: mean over ``delta3`` of the largest
-          circular difference of the mean slant between those ``eta`` lags, with
-          ``beta`` out of phase and in phase.
+          degrees per degree of ``delta3``; ``fig11_eta_spread_*``: mean over
+          ``delta3`` of the largest circular difference of the mean slant between
+          those ``eta`` lags, with ``beta`` out of phase and in phase.
     """
     out: dict[str, float] = {}
     f8 = fig8_statistics(result)

@@ -1,0 +1,553 @@
+"""The inverse, beyond the paper: from a requested figure to EXO-UL7 joint trajectories.
+
+Given a requested plane (azimuth ``chi``, elevation ``Psi``), slant ``sigma``, size
+(the common amplitude of the lateral ``y'`` and vertical ``z'`` fundamentals in the
+plane) and centre, the sinusoid parameters of the second eq 15 are chosen **by the
+paper's rules** (:func:`rule_parameters`):
+
+1. ``beta`` and ``theta`` 180 degrees out of phase: ``delta2 = pi`` (kept exactly);
+2. slant from the phase of forearm yaw: ``delta3 = sigma + pi`` (the linearisation
+   of eq 14 about a frontal figure with ``delta2 = pi`` gives ``sigma = delta3 - pi``);
+3. azimuth from the yaw phases: ``delta1`` from the Appendix's eq A2, which is
+   linear in ``eta1 sin(theta0) sin(delta1)`` once the rest is fixed:
+   ``eta1 sin(theta0) sin(delta1) = alpha1 sin(beta0) sin(delta3) sin(chi - alpha0) /
+   sin(eta0 - chi)``, on the branch nearest to ``delta3`` (yaws in phase);
+4. planar elevation through ``theta0, theta1, beta0, beta1``: the ratio
+   ``beta1 / theta1`` solved from eq A3 (with the exact ``b_z`` of eq A1);
+5. the means from the centre: the posture of the centre with a mean swivel angle
+   (the remaining redundancy), the amplitudes scaled to the requested size.
+
+The rules are approximations (A1-A3 drop the higher-order terms of eq 14). The
+result of the rules alone is measured on the exact forward model (eq 14, analysed
+like a recording), and then refined (:func:`solve_figure`): a Gauss-Newton
+least-squares correction of the ten free parameters (``delta2 = pi`` stays fixed),
+kept close to the rules' values by a weak regularisation, so that the analysed
+plane, slant, size and centre match the request. Both errors are reported: the
+rules "fail" where their own error exceeds the tolerance, or where no refined
+solution exists.
+
+The postures are mapped to the EXO-UL7 (:func:`joint_trajectory`): the elbow and
+wrist of eq 14 (shoulder at the base-frame origin, segment lengths of the arm),
+their swivel angle (:func:`armposture.swivel_angle`) and the closed-form inverse
+kinematics ``arm.inverse(wrist, swivel)``; samples that the joint limits reject
+are reported.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass, field, fields
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from .._validation import as_vectors
+from ..exceptions import DegenerateFitError, InputError
+from ..report import Comparison, Progress
+from .angles import Side, angles_from_positions, base_from_st, elbow_from_angles, st_from_base
+from .plane import plane_from_normal, primed_from_st, slant_from_fundamentals
+from .sinusoids import SinusoidParameters, orientation_angles
+
+__all__ = [
+    "FigureRequest",
+    "FigureSolution",
+    "JointTrajectory",
+    "rule_parameters",
+    "solve_figure",
+    "joint_trajectory",
+    "run_inverse_study",
+]
+
+_FREE = ("theta0", "theta1", "eta0", "eta1", "beta0", "beta1", "alpha0", "alpha1",
+         "delta1", "delta3")
+_SAMPLES = 48
+_PT = 2.0 * np.pi * np.arange(_SAMPLES) / _SAMPLES
+_COS = np.cos(_PT)
+_K = np.fft.rfftfreq(_SAMPLES, d=1.0 / _SAMPLES)[:, None]
+
+
+@dataclass(frozen=True)
+class FigureRequest:
+    """A figure to draw.
+
+    Attributes:
+        azimuth: requested chi [rad], ``|chi| < pi/2``.
+        elevation: requested planar elevation Psi [rad], ``|Psi| < pi/2``.
+        slant: requested sigma [rad] (-pi/2: a circle drawn clockwise in the plane).
+        size: amplitude of the lateral and vertical fundamentals in the plane [m].
+        centre: centre of the figure, base frame (x right, y anterior, z up),
+            shoulder at the origin, shape ``(3,)`` [m].
+        side: the drawing arm.
+    """
+
+    azimuth: float
+    elevation: float
+    slant: float
+    size: float
+    centre: Any
+    side: Side = "right"
+
+    def __post_init__(self) -> None:
+        c = as_vectors(self.centre, "centre")
+        if c.shape != (3,):
+            raise InputError(f"centre must have shape (3,), got {c.shape}.")
+        object.__setattr__(self, "centre", c)
+        for name in ("azimuth", "elevation", "slant", "size"):
+            v = float(getattr(self, name))
+            if not np.isfinite(v):
+                raise InputError(f"{name} must be finite, got {v!r}.")
+            object.__setattr__(self, name, v)
+        if not abs(self.azimuth) < np.pi / 2 or not abs(self.elevation) < np.pi / 2:
+            raise InputError("azimuth and elevation must lie in (-pi/2, pi/2) [rad] (b_x > 0).")
+        if not self.size > 0.0:
+            raise InputError(f"size must be > 0 [m], got {self.size!r}.")
+
+
+@dataclass(frozen=True)
+class FigureSolution:
+    """Sinusoid parameters for a requested figure.
+
+    Attributes:
+        request: the request.
+        rules: the parameters of the paper's rules alone.
+        parameters: the refined parameters (``delta2 = pi``).
+        rules_achieved: ``(chi, Psi, sigma)`` of the rules' motion [rad].
+        achieved: ``(chi, Psi, sigma)`` of the refined motion [rad].
+        rules_plane_error: angle between the requested and the rules' plane [rad].
+        plane_error: angle between the requested and the achieved plane [rad].
+        slant_error: circular difference of the slant [rad].
+        size_error: largest relative error of the two in-plane amplitudes.
+        centre_error: distance between requested and achieved centre [m].
+        converged: whether the refinement reached the request.
+    """
+
+    request: FigureRequest
+    rules: SinusoidParameters
+    parameters: SinusoidParameters
+    rules_achieved: tuple[float, float, float]
+    achieved: tuple[float, float, float]
+    rules_plane_error: float
+    plane_error: float
+    slant_error: float
+    size_error: float
+    centre_error: float
+    converged: bool
+
+
+def _vector(p: SinusoidParameters) -> np.ndarray:
+    return np.array([float(getattr(p, n)) for n in _FREE])
+
+
+def _params(x: np.ndarray) -> SinusoidParameters:
+    d = dict(zip(_FREE, x, strict=True))
+    return SinusoidParameters(**d, delta2=np.pi)
+
+
+def _analyse(x: np.ndarray, l1: float, l2: float) -> dict[str, Any]:
+    """Exact forward model and analysis (as plane_of_motion, without validation)."""
+    th = x[0] + x[1] * _COS
+    et = x[2] + x[3] * np.cos(_PT - x[8])
+    be = x[4] - x[5] * _COS  # delta2 = pi
+    al = x[6] + x[7] * np.cos(_PT - x[9])
+    st, sb = np.sin(th), np.sin(be)
+    w = np.stack([l1 * st * np.cos(et) + l2 * sb * np.cos(al),
+                  l1 * st * np.sin(et) + l2 * sb * np.sin(al),
+                  l1 * np.cos(th) - l2 * np.cos(be)], axis=-1)
+    spec = np.fft.rfft(w, axis=0)
+    iw = 2j * np.pi * _K
+    first = iw * spec
+    first[-1] = 0.0
+    vel = np.fft.irfft(first, n=_SAMPLES, axis=0)
+    acc = np.fft.irfft(iw * iw * spec, n=_SAMPLES, axis=0)
+    m = np.array([np.mean(vel[:, 1] * acc[:, 2] - vel[:, 2] * acc[:, 1]),
+                  np.mean(vel[:, 2] * acc[:, 0] - vel[:, 0] * acc[:, 2]),
+                  np.mean(vel[:, 0] * acc[:, 1] - vel[:, 1] * acc[:, 0])])
+    scale = np.mean(np.linalg.norm(vel, axis=1) * np.linalg.norm(acc, axis=1))
+    coef = (2.0 / _SAMPLES) * spec[1]
+    if not np.linalg.norm(m) > 1e-9 * scale:
+        return {"degenerate": True, "centre": w.mean(axis=0), "normal": m}
+    b, chi, psi = plane_from_normal(m)
+    rot = primed_from_st(chi, psi)
+    primed = rot @ coef
+    return {"degenerate": False, "chi": float(chi), "psi": float(psi),
+            "sigma": float(slant_from_fundamentals(coef, rot)), "normal": b,
+            "amp_y": float(abs(primed[1])), "amp_z": float(abs(primed[2])),
+            "centre": w.mean(axis=0), "wrist": w}
+
+
+def _wrap(a: float) -> float:
+    return float((a + np.pi) % (2.0 * np.pi) - np.pi)
+
+
+def _plane_angle(b1: np.ndarray, b2: np.ndarray) -> float:
+    """Angle between two planes (normals up to sign) [rad]."""
+    c = abs(float(np.dot(b1, b2)) / (np.linalg.norm(b1) * np.linalg.norm(b2)))
+    return float(np.arccos(min(1.0, c)))
+
+
+def _a3_tan_psi(x: dict[str, float]) -> float:
+    """tan(Psi) of eqs A1 and A3 (delta2 = pi), with the exact b of A1."""
+    s, c = np.sin, np.cos
+    th0, th1, et0, et1 = x["theta0"], x["theta1"], x["eta0"], x["eta1"]
+    be0, be1, al0, al1 = x["beta0"], x["beta1"], x["alpha0"], x["alpha1"]
+    d1, d3 = x["delta1"], x["delta3"]
+    g0 = et0 - al0
+    vert = th1 * s(th0) + be1 * s(be0)
+    bx = vert * (et1 * s(th0) * c(et0) * s(d1) + al1 * s(be0) * c(al0) * s(d3))
+    by = vert * (et1 * s(th0) * s(et0) * s(d1) + al1 * s(be0) * s(al0) * s(d3))
+    bz = (et1 * s(th0) * s(d1) * (th1 * c(th0) - be1 * c(be0) * c(g0))
+          + al1 * s(be0) * s(d3) * (th1 * c(th0) * c(g0) - be1 * c(be0))
+          + et1 * al1 * s(th0) * s(be0) * s(g0) * s(d1 - d3))
+    sign = 1.0 if bx >= 0 else -1.0
+    return float(-sign * bz / np.hypot(bx, by))
+
+
+def _a2_delta1(x: dict[str, float], chi: float) -> float | None:
+    """delta1 from eq A2, on the branch nearest to delta3; None if A2 has no solution."""
+    v = x["alpha1"] * np.sin(x["beta0"]) * np.sin(x["delta3"])
+    den = np.sin(x["eta0"] - chi)
+    if abs(den) < 1e-9:
+        return None
+    u = v * np.sin(chi - x["alpha0"]) / den
+    sd1 = u / (x["eta1"] * np.sin(x["theta0"]))
+    if abs(sd1) > 1.0:
+        return None
+    cands = [np.arcsin(sd1), np.pi - np.arcsin(sd1)]
+    return float(min(cands, key=lambda d: abs(_wrap(d - x["delta3"]))))
+
+
+def rule_parameters(
+    request: FigureRequest,
+    upper_arm_length: float,
+    forearm_length: float,
+    *,
+    mean_swivel: float | None = None,
+) -> SinusoidParameters:
+    """Sinusoid parameters for a requested figure by the paper's rules alone.
+
+    Args:
+        request: the figure.
+        upper_arm_length: l1 [m].
+        forearm_length: l2 [m].
+        mean_swivel: swivel angle of the mean posture [rad] (the redundancy the rules
+            leave open); default -0.5 rad for the right arm (elbow raised laterally by
+            about 29 degrees), +0.5 for the left.
+
+    Returns:
+        The parameters, ``delta2 = pi``.
+
+    Raises:
+        UnreachableError: the centre is out of reach.
+    """
+    import armposture
+
+    l1, l2 = float(upper_arm_length), float(forearm_length)
+    if mean_swivel is None:
+        mean_swivel = -0.5 if request.side == "right" else 0.5
+    elbow_b = armposture.elbow_position(np.zeros(3), request.centre, mean_swivel, l1, l2)
+    th0, et0, be0, al0 = (float(v) for v in angles_from_positions(
+        st_from_base(elbow_b, request.side), st_from_base(request.centre, request.side)))
+    amp = request.size / l1  # a first guess of the modulation [rad]
+    x = {"theta0": th0, "eta0": et0, "beta0": be0, "alpha0": al0, "theta1": amp,
+         "eta1": amp, "beta1": amp, "alpha1": amp,
+         "delta3": _wrap(request.slant + np.pi) % (2 * np.pi)}
+    x["delta1"] = x["delta3"]  # yaws in phase: the frontal plane
+    target = np.tan(request.elevation)
+    for _ in range(3):  # A2 and A3 depend on each other weakly: a few sweeps
+        d1 = _a2_delta1(x, request.azimuth)
+        if d1 is not None:
+            x["delta1"] = d1 % (2 * np.pi)
+        ratios = np.geomspace(0.05, 20.0, 120)
+        vals = []
+        for r in ratios:
+            y = dict(x, theta1=amp / np.sqrt(r), beta1=amp * np.sqrt(r))
+            vals.append(_a3_tan_psi(y))
+        best = ratios[int(np.argmin(np.abs(np.array(vals) - target)))]
+        x["theta1"], x["beta1"] = amp / np.sqrt(best), amp * np.sqrt(best)
+    # size: scale the amplitudes so that the in-plane fundamentals have the size
+    vec = np.array([x[n] for n in _FREE])
+    for _ in range(3):
+        res = _analyse(vec, l1, l2)
+        if res["degenerate"]:
+            break
+        got = np.sqrt(0.5 * (res["amp_y"] ** 2 + res["amp_z"] ** 2))
+        vec[[1, 3, 5, 7]] *= request.size / got
+    return _params(vec)
+
+
+def solve_figure(
+    request: FigureRequest,
+    upper_arm_length: float,
+    forearm_length: float,
+    *,
+    mean_swivel: float | None = None,
+    regularisation: float = 1e-3,
+    tolerance: float = np.deg2rad(0.5),
+) -> FigureSolution:
+    """Sinusoid parameters that draw the requested figure (rules, then refinement).
+
+    Args:
+        request: the figure.
+        upper_arm_length: l1 [m].
+        forearm_length: l2 [m].
+        mean_swivel: see :func:`rule_parameters`.
+        regularisation: weight of the pull towards the rules' parameters [1/rad].
+        tolerance: plane and slant errors below which the refinement has converged [rad].
+
+    Returns:
+        The solution with the errors of the rules and of the refinement.
+    """
+    from scipy.optimize import least_squares
+
+    l1, l2 = float(upper_arm_length), float(forearm_length)
+    rules = rule_parameters(request, l1, l2, mean_swivel=mean_swivel)
+    x0 = _vector(rules)
+    b_req = np.array([np.cos(request.elevation) * np.cos(request.azimuth),
+                      np.cos(request.elevation) * np.sin(request.azimuth),
+                      -np.sin(request.elevation)])
+    centre = st_from_base(request.centre, request.side)
+    size = request.size
+
+    def residual(x: np.ndarray) -> np.ndarray:
+        r = _analyse(x, l1, l2)
+        reg = regularisation * (x - x0)
+        if r["degenerate"]:
+            return np.concatenate([np.full(8, 10.0), reg])
+        b = r["normal"]
+        # plane: the components of b orthogonal to b_req (zero when the planes agree)
+        e1 = np.cross(b_req, [0.0, 0.0, 1.0])
+        e1 /= np.linalg.norm(e1)
+        e2 = np.cross(b_req, e1)
+        return np.concatenate([
+            [b @ e1, b @ e2, _wrap(r["sigma"] - request.slant),
+             (r["amp_y"] - size) / size, (r["amp_z"] - size) / size],
+            (r["centre"] - centre) / size, reg])
+
+    lo = np.array([0.0, 0.0, -np.pi, 0.0, 0.0, 0.0, -np.pi, 0.0, -4 * np.pi, -4 * np.pi])
+    hi = np.array([np.pi, 1.5, np.pi, 1.5, np.pi, 1.5, np.pi, 1.5, 4 * np.pi, 4 * np.pi])
+    fit = least_squares(residual, np.clip(x0, lo + 1e-9, hi - 1e-9), bounds=(lo, hi),
+                        x_scale=0.1, xtol=1e-8, ftol=1e-8, gtol=1e-8, max_nfev=60)
+    sol = _params(fit.x)
+    r_rules = _analyse(x0, l1, l2)
+    r_fit = _analyse(fit.x, l1, l2)
+
+    def achieved(r: dict[str, Any]) -> tuple[float, float, float]:
+        if r["degenerate"]:
+            return (float("nan"),) * 3
+        return r["chi"], r["psi"], r["sigma"]
+
+    def plane_err(r: dict[str, Any]) -> float:
+        return float("inf") if r["degenerate"] else _plane_angle(r["normal"], b_req)
+
+    if r_fit["degenerate"]:
+        raise DegenerateFitError("the refined motion has no plane; the request cannot be met.")
+    pe = plane_err(r_fit)
+    se = abs(_wrap(r_fit["sigma"] - request.slant))
+    size_err = max(abs(r_fit["amp_y"] - size), abs(r_fit["amp_z"] - size)) / size
+    ce = float(np.linalg.norm(r_fit["centre"] - centre))
+    return FigureSolution(
+        request=request, rules=rules, parameters=sol, rules_achieved=achieved(r_rules),
+        achieved=achieved(r_fit), rules_plane_error=plane_err(r_rules), plane_error=pe,
+        slant_error=se, size_error=size_err, centre_error=ce,
+        converged=bool(pe < tolerance and se < tolerance and size_err < 0.02
+                       and ce < 0.02 * size),
+    )
+
+
+@dataclass(frozen=True)
+class JointTrajectory:
+    """A drawing motion mapped to the EXO-UL7.
+
+    Attributes:
+        time: shape ``(frames,)`` [s].
+        q: joint angles, shape ``(frames, nq)`` [rad] (wrist joints 0); rows where
+            the joint limits reject the posture hold the closest branch regardless
+            of the limits.
+        swivel: swivel angle of each posture, shape ``(frames,)`` [rad].
+        wrist: wrist centre, base frame, shape ``(frames, 3)`` [m].
+        elbow: elbow centre, base frame, shape ``(frames, 3)`` [m].
+        within_limits: whether some branch of the IK lies inside the joint limits,
+            shape ``(frames,)``.
+    """
+
+    time: np.ndarray
+    q: np.ndarray
+    swivel: np.ndarray
+    wrist: np.ndarray
+    elbow: np.ndarray
+    within_limits: np.ndarray
+
+    @property
+    def rejected_fraction(self) -> float:
+        """Fraction of the samples that the joint limits reject."""
+        return float(1.0 - np.mean(self.within_limits))
+
+
+def joint_trajectory(
+    arm: Any, params: SinusoidParameters, time: Any, period: float, side: Side | None = None
+) -> JointTrajectory:
+    """EXO-UL7 joint trajectory of a sinusoidal drawing motion.
+
+    The elbow and wrist of eq 14 use the arm's segment lengths with the shoulder at
+    the base-frame origin; each posture's swivel angle (``armposture.swivel_angle``)
+    and wrist go through ``arm.inverse``.
+
+    Args:
+        arm: an :class:`armposture.Arm` (``armposture.load_exo_ul7(side)``).
+        params: scalar sinusoid parameters.
+        time: shape ``(frames,)`` [s].
+        period: period of the figure [s].
+        side: the drawing arm (default ``arm.side``).
+
+    Returns:
+        The joint trajectory.
+    """
+    import armposture
+
+    side = side or arm.side or "right"
+    if params.shape != ():
+        raise InputError(f"params must be scalar (one figure), got batch shape {params.shape}.")
+    th, et, be, al = orientation_angles(params, time, period)
+    l1, l2 = arm.upper_arm_length, arm.forearm_length
+    elbow_st = elbow_from_angles(th, et, l1)
+    wrist_st = elbow_st + l2 * np.stack([np.sin(be) * np.cos(al), np.sin(be) * np.sin(al),
+                                         -np.cos(be)], axis=-1)
+    shoulder = np.asarray(arm.shoulder, dtype=float)
+    elbow = base_from_st(elbow_st, side) + shoulder
+    wrist = base_from_st(wrist_st, side) + shoulder
+    swivel = np.asarray(armposture.swivel_angle(shoulder, elbow, wrist))
+    sols = arm.inverse_all(wrist, swivel)
+    ok = np.asarray(sols.within_limits).any(axis=-1)
+    q = np.asarray(arm.inverse(wrist, swivel, limits="ignore"))
+    if np.any(ok):
+        q[ok] = arm.inverse(wrist[ok], swivel[ok])
+    return JointTrajectory(np.asarray(time, float), q, swivel, wrist, elbow, ok)
+
+
+# ------------------------------------------------------------------- the inverse study
+
+
+@dataclass
+class InverseStudy:
+    """The inverse run over a grid of requested planes.
+
+    Attributes:
+        rows: one dict per request (angles in degrees, ``_deg``).
+        metrics: summary numbers.
+        comparisons: report comparisons.
+        figures: PNG paths with captions.
+        tables: caption to path.
+    """
+
+    rows: list[dict[str, Any]]
+    metrics: dict[str, float]
+    comparisons: list[Comparison] = field(default_factory=list)
+    figures: list[tuple[Path, str]] = field(default_factory=list)
+    tables: dict[str, Path] = field(default_factory=dict)
+
+
+def _requests(quick: bool, side: Side) -> list[FigureRequest]:
+    chis = (-30.0, 0.0, 30.0) if quick else (-60.0, -30.0, 0.0, 30.0, 60.0)
+    psis = (-30.0, 0.0, 30.0, 60.0) if quick else (-75.0, -60.0, -45.0, -30.0, -15.0, 0.0,
+                                                     15.0, 30.0, 45.0, 60.0, 75.0)
+    slants = (-90.0,)
+    centre = np.array([0.05 if side == "right" else -0.05, 0.32, -0.12])
+    return [FigureRequest(np.deg2rad(c), np.deg2rad(p), np.deg2rad(s), 0.05, centre, side)
+            for c in chis for p in psis for s in slants]
+
+
+def run_inverse_study(out_dir: Path, *, quick: bool = False, side: Side = "right",
+                      progress: Progress | None = None) -> InverseStudy:
+    """Run the inverse for a grid of requested planes and map it to the EXO-UL7.
+
+    Args:
+        out_dir: folder for the table (``drawing_inverse.csv``), the JSON summary and
+            the figure.
+        quick: a small grid.
+        side: the drawing arm.
+        progress: called with short messages.
+
+    Returns:
+        The rows, metrics and comparisons.
+    """
+    import armposture
+
+    from .study import write_csv
+
+    out_dir = Path(out_dir)
+    say = progress or (lambda _msg: None)
+    arm = armposture.load_exo_ul7(side)
+    l1, l2 = arm.upper_arm_length, arm.forearm_length
+    reqs = _requests(quick, side)
+    say(f"drawing: inverse for {len(reqs)} requested figures")
+    rows: list[dict[str, Any]] = []
+    t = np.linspace(0.0, 1.0, 50, endpoint=False)
+    for req in reqs:
+        row: dict[str, Any] = {
+            "azimuth_deg": np.rad2deg(req.azimuth), "elevation_deg": np.rad2deg(req.elevation),
+            "slant_deg": np.rad2deg(req.slant), "size_m": req.size}
+        try:
+            s = solve_figure(req, l1, l2)
+        except armposture.ArmPostureError as exc:
+            row.update(status=f"failed: {type(exc).__name__}")
+            rows.append(row)
+            continue
+        jt = joint_trajectory(arm, s.parameters, t, 1.0, side)
+        row.update(
+            status="ok" if s.converged else "not converged",
+            rules_azimuth_deg=np.rad2deg(s.rules_achieved[0]),
+            rules_elevation_deg=np.rad2deg(s.rules_achieved[1]),
+            rules_slant_deg=np.rad2deg(s.rules_achieved[2]),
+            rules_plane_error_deg=np.rad2deg(s.rules_plane_error),
+            azimuth_achieved_deg=np.rad2deg(s.achieved[0]),
+            elevation_achieved_deg=np.rad2deg(s.achieved[1]),
+            plane_error_deg=np.rad2deg(s.plane_error), slant_error_deg=np.rad2deg(s.slant_error),
+            size_error=s.size_error, centre_error_m=s.centre_error,
+            delta1_deg=np.rad2deg(float(s.parameters.delta1)) % 360,
+            delta3_deg=np.rad2deg(float(s.parameters.delta3)) % 360,
+            theta1_deg=np.rad2deg(float(s.parameters.theta1)),
+            beta1_deg=np.rad2deg(float(s.parameters.beta1)),
+            rejected_by_limits=jt.rejected_fraction,
+            swivel_min_deg=np.rad2deg(jt.swivel.min()), swivel_max_deg=np.rad2deg(jt.swivel.max()))
+        rows.append(row)
+    keys = list(dict.fromkeys(k for r in rows for k in r))
+    table = write_csv(out_dir / "drawing_inverse.csv", keys,
+                      [[r.get(k, "") for k in keys] for r in rows])
+
+    def sel(cond: Any, key: str) -> np.ndarray:
+        return np.array([r[key] for r in rows if key in r and cond(r)], float)
+
+    low = lambda r: abs(r["elevation_deg"]) < 45.0  # noqa: E731
+    high = lambda r: abs(r["elevation_deg"]) >= 45.0  # noqa: E731
+    m = {
+        "inverse_requests": float(len(rows)),
+        "inverse_max_plane_error_low_deg": float(np.max(sel(low, "plane_error_deg"))),
+        "inverse_max_rules_plane_error_low_deg": float(np.max(sel(low, "rules_plane_error_deg"))),
+        "inverse_median_rules_plane_error_low_deg": float(np.median(sel(low,
+                                                          "rules_plane_error_deg"))),
+        "inverse_failed_low": float(sum(1 for r in rows if low(r) and r["status"] != "ok")),
+        "inverse_failed_high": float(sum(1 for r in rows if high(r) and r["status"] != "ok")),
+        "inverse_rules_within_5deg_low": float(np.mean(sel(low, "rules_plane_error_deg") < 5)),
+        "inverse_rules_within_5deg_high": float(np.mean(sel(high, "rules_plane_error_deg") < 5)),
+        "inverse_requests_with_limit_rejections": float(np.sum(sel(lambda r: True,
+                                                        "rejected_by_limits") > 0)),
+    }
+    atomic = out_dir / "drawing_inverse.json"
+    from ..io_utils import atomic_write_text
+
+    atomic_write_text(atomic, json.dumps({"metrics": m, "rows": rows}, indent=2, default=float))
+    comps = [
+        Comparison("inverse: largest plane error, requested |Psi| < 45 deg",
+                   round(m["inverse_max_plane_error_low_deg"], 3), "< 5 (issue target)", "deg",
+                   "rules then refinement on eq 14 with delta2 = 180 deg fixed", "002 A1-A3"),
+        Comparison("inverse: plane error of the rules alone, |Psi| < 45 deg (median / max)",
+                   f"{m['inverse_median_rules_plane_error_low_deg']:.1f} / "
+                   f"{m['inverse_max_rules_plane_error_low_deg']:.1f}", "(not in paper)", "deg",
+                   "linear rules of Figs 6-7 and eqs A2-A3", "002"),
+    ]
+    return InverseStudy(rows, m, comps, [], {"inverse: requested vs achieved planes": table,
+                                               "inverse summary (JSON)": atomic})
+
+
+_ = fields  # keep the import for dataclass introspection in tests
