@@ -36,6 +36,7 @@ from typing import Any, NamedTuple
 import numpy as np
 
 from ._validation import as_array, as_vectors
+from .conventions import SWIVEL_REFERENCE
 from .exceptions import InputError, SingularConfigurationError, UnreachableError
 
 __all__ = [
@@ -48,7 +49,7 @@ __all__ = [
 ]
 
 #: The swivel reference vector ``a`` of Badler and Tolani, in the arm's base frame.
-DEFAULT_REFERENCE: tuple[float, float, float] = (0.0, 0.0, -1.0)
+DEFAULT_REFERENCE: tuple[float, float, float] = SWIVEL_REFERENCE
 
 #: Relative tolerance for degenerate geometry (lengths relative to the arm's scale).
 GEOMETRY_TOLERANCE = 1e-9
