@@ -49,7 +49,7 @@
   <link name="link5">
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><sphere radius="0.04000000000000001"/></geometry>
+      <geometry><sphere radius="0.04"/></geometry>
       <material name="arm"/>
     </visual>
   </link>

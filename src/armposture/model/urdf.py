@@ -42,11 +42,7 @@ import numpy as np
 
 from ..exceptions import ModelError
 from ..io_utils import atomic_write_text
-from .anthropometry import (
-    SegmentInertia,
-    check_segment_length,
-    segment_inertias,
-)
+from .anthropometry import SegmentInertia, segment_inertias
 from .dh import (
     ModifiedDH,
     base_transform,
@@ -90,6 +86,7 @@ _VELOCITY = 10.0  # [rad/s]
 
 _SEGMENT_RADIUS = {"upper_arm": 0.045, "forearm": 0.035}  # visuals only [m]
 _JOINT_SPHERE_RADIUS = 0.05  # visuals only [m]
+_WRIST_SPHERE_RADIUS = 0.04  # visuals only [m]
 _HAND_BOX = (0.08, 0.025)  # visuals only: width, thickness [m]
 
 
@@ -184,26 +181,6 @@ def hand_palmar_axis(side: str) -> np.ndarray:
     return np.array([0.0, 0.0, 1.0]) if check_side(side) == "left" else np.array([0.0, 0.0, -1.0])
 
 
-def _resolve_lengths(
-    body_mass: float,
-    height: float,
-    sex: str,
-    upper_arm_length: float | None,
-    forearm_length: float | None,
-) -> dict[str, SegmentInertia]:
-    if upper_arm_length is not None:
-        check_segment_length(upper_arm_length, "upper_arm_length")
-    if forearm_length is not None:
-        check_segment_length(forearm_length, "forearm_length")
-    return segment_inertias(
-        body_mass,
-        height,
-        sex,
-        upper_arm_length=upper_arm_length,
-        forearm_length=forearm_length,
-    )
-
-
 def _diagonal_inertia(
     link_rotation_at_zero: np.ndarray, seg: SegmentInertia, hand: bool = False
 ) -> tuple[float, float, float]:
@@ -289,7 +266,13 @@ def exo_ul7_urdf(
         True
     """
     side = check_side(side)
-    segs = _resolve_lengths(body_mass, height, sex, upper_arm_length, forearm_length)
+    segs = segment_inertias(
+        body_mass,
+        height,
+        sex,
+        upper_arm_length=upper_arm_length,
+        forearm_length=forearm_length,
+    )
     l1 = segs["upper_arm"].length
     l2 = segs["forearm"].length
     params = dh_parameters(side, l1, l2)
@@ -325,7 +308,7 @@ def exo_ul7_urdf(
             _snap(0.5 * wrist_in_4),
             _snap(rpy_from_matrix(_rotation_z_to(_snap(forearm_dir)))),
         ),
-        5: _visual_xml(_sphere(0.8 * _JOINT_SPHERE_RADIUS)),
+        5: _visual_xml(_sphere(_WRIST_SPHERE_RADIUS)),
         7: _visual_xml(
             f'<box size="{_f(ha.length)} {_f(_HAND_BOX[0])} {_f(_HAND_BOX[1])}"/>',
             0.5 * ha.length * hand_distal_axis(side),
