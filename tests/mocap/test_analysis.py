@@ -1,0 +1,87 @@
+import numpy as np
+import pytest
+
+from armposture.exceptions import InputError
+from armposture.mocap import read_c3d
+from armposture.mocap.analysis import (
+    analyse_recording,
+    cycles_from_wrist,
+    finite_runs,
+    guess_preset,
+    repeated_position_consistency,
+)
+
+BOX = "pyomeca/markers_analogs.c3d"
+WHEEL = "kineticstoolkit/kinematics_racing_propulsion.c3d"
+
+
+@pytest.fixture(scope="module")
+def box(shared_data):
+    return read_c3d(shared_data / BOX)
+
+
+def test_box_lifting_swivel_and_criterion_one(box, tmp_path):
+    res = analyse_recording(box, criterion_two=False)
+    assert res.preset == "pyomeca_box_lifting"
+    meas = res.swivel["measured"]
+    assert np.isfinite(meas).all()  # all gaps of the markers used are short and filled
+    # right arm, elbow abducted while holding the box: lateral elbow = negative swivel
+    assert -90 < np.degrees(np.median(meas)) < 0
+    assert res.errors["criterion_one"]["frames"] == 580
+    files = res.write(tmp_path)
+    assert all(p.is_file() for p in files.values())
+    assert "criterion_one_swivel_deg" in files["frames"].read_text().splitlines()[0]
+
+
+def test_all_nan_frames_reported_nothing_lost(box):
+    full = analyse_recording(box, criterion_two=False)
+    markers = {k: np.array(v) for k, v in box.markers.items()}
+    for v in markers.values():
+        v[100:140] = np.nan  # a 0.4 s occlusion of every marker: longer than max_gap_s
+    holed = box.with_markers(markers)
+    res = analyse_recording(holed, criterion_two=False)
+    meas = res.swivel["measured"]
+    assert np.isnan(meas[100:140]).all()
+    note = next(n for n in res.notes if "of 580 frames" in n)
+    n_missing = int(note.split()[0])
+    assert n_missing == int(np.isnan(meas).sum()) >= 40  # reported, and counted right
+    # (more than 40: gaps of STYLu next to the hole merge with it and grow too long)
+    # frames seen directly (not spline-filled) keep exactly the same swivel angle
+    from armposture.mocap import PRESETS
+
+    used = PRESETS["pyomeca_box_lifting"].required_markers()
+    keep = np.all([np.isfinite(markers[m][:, 0]) for m in used], axis=0)
+    np.testing.assert_allclose(meas[keep], full.swivel["measured"][keep], atol=1e-9)
+    assert any(r["still_missing"] >= 40 for r in res.gaps.summary_rows())
+
+
+def test_wheelchair_strokes_and_consistency(shared_data):
+    rec = read_c3d(shared_data / WHEEL)
+    res = analyse_recording(rec, criterion_two=False)
+    assert res.preset == "kineticstoolkit_wheelchair"
+    assert 14 <= len(res.cycles) <= 20  # about 18 push strokes in the trial
+    periods = np.diff([a for a, _ in res.cycles]) / rec.rate
+    assert 0.4 < np.median(periods) < 1.0
+    matched = [r for r in res.consistency if r["cycles_matched"] >= 10]
+    assert len(matched) >= 3
+    for r in matched:
+        assert 0.0 < r["measured_sd_deg"] < 20.0
+
+
+def test_consistency_of_a_perfectly_repeated_cycle():
+    t = np.arange(600) / 60.0
+    wrist = np.stack([0.2 * np.cos(2 * np.pi * t), 0.3 + 0 * t, -0.2 + 0.1 * np.sin(2 * np.pi * t)],
+                     axis=1)
+    swivel = {"measured": -0.5 + 0.2 * np.sin(2 * np.pi * t)}
+    cycles = cycles_from_wrist(wrist, 60.0)
+    assert len(cycles) in (8, 9)  # 10 periods; the sign of the principal axis is arbitrary
+    rows = repeated_position_consistency(wrist, swivel, cycles)
+    assert all(r["measured_sd_deg"] < 0.5 for r in rows)
+
+
+def test_helpers():
+    assert finite_runs(np.array([1, 1, 0, 1, 1, 1, 0], bool), 2) == [(0, 2), (3, 6)]
+    from armposture.mocap import Recording
+
+    with pytest.raises(InputError, match="cannot guess"):
+        guess_preset(Recording({"X": np.zeros((3, 3))}, 10.0))
