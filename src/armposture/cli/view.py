@@ -1,17 +1,148 @@
-"""``armposture view``: not implemented yet (placeholder registered by the CLI skeleton)."""
+"""``armposture view``: show measured and predicted postures in a meshcat viewer.
+
+Postures come from one of:
+
+* ``--wrist X Y Z`` [m] (base frame): the Criterion I prediction toward the mouth,
+  and with ``--swivel-deg`` further postures at given swivel angles;
+* ``--q-deg Q1 ... Q7``: one posture from joint angles;
+* ``--csv FILE``: joint angles, one row per frame, columns ``q1..q7`` [rad] or
+  ``q1_deg..q7_deg`` [deg], with an optional ``posture`` column (``measured``,
+  ``criterion_1``, ...) that groups the rows into arms; several rows play as an
+  animation.
+
+The viewer listens on 127.0.0.1 only. ``--export FILE.html`` writes an offline page
+instead of serving.
+"""
 
 from __future__ import annotations
 
 import argparse
+import math
+import time
 
 
 def add_parser(subparsers: argparse._SubParsersAction) -> None:
     """Register the ``view`` subcommand."""
-    p = subparsers.add_parser("view", help="(not implemented yet)")
+    p = subparsers.add_parser(
+        "view",
+        help="show predicted and measured arm postures (meshcat, 127.0.0.1 only)",
+        description=__doc__.split("\n\n", 1)[1] if __doc__ else None,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    p.add_argument("--side", choices=("right", "left"), default="right")
+    p.add_argument("--height", type=float, default=1.75, help="body height [m] (1.75)")
+    p.add_argument("--mass", type=float, default=75.0, help="body mass [kg] (75)")
+    src = p.add_mutually_exclusive_group()
+    src.add_argument("--wrist", type=float, nargs=3, metavar=("X", "Y", "Z"),
+                     help="wrist centre in the base frame [m] (default 0.15 0.4 -0.2)")
+    src.add_argument("--q-deg", type=float, nargs="+", metavar="Q",
+                     help="joint angles of one posture [deg]")
+    src.add_argument("--csv", metavar="FILE", help="CSV of joint angles (see above)")
+    p.add_argument("--swivel-deg", type=float, nargs="*", default=[], metavar="PHI",
+                   help="with --wrist: also show these swivel angles [deg]")
+    p.add_argument("--fps", type=float, default=30.0, help="animation frame rate [1/s]")
+    p.add_argument("--no-mouth", action="store_true", help="do not draw the mouth target")
+    p.add_argument("--manipulability", action="store_true",
+                   help="draw the manipulability ellipsoid of each still posture")
+    p.add_argument("--export", metavar="FILE.html", help="write an offline page and exit")
+    p.add_argument("--seconds", type=float, default=None,
+                   help="serve for this long then exit (default: until Ctrl-C)")
     p.set_defaults(func=run)
 
 
+def _read_csv(path: str, nq: int):
+    """Joint angles by posture name from a CSV file, each ``(frames, nq)`` [rad]."""
+    import csv
+
+    import numpy as np
+
+    from ..exceptions import DataFileError
+
+    try:
+        with open(path, newline="", encoding="utf-8") as handle:
+            rows = list(csv.DictReader(handle))
+    except OSError as exc:
+        raise DataFileError(f"cannot read {path}: {exc}") from exc
+    if not rows:
+        raise DataFileError(f"{path} has no rows")
+    header = list(rows[0])
+    rad = [f"q{i}" for i in range(1, nq + 1)]
+    deg = [f"q{i}_deg" for i in range(1, nq + 1)]
+    if all(c in header for c in rad):
+        cols, factor = rad, 1.0
+    elif all(c in header for c in deg):
+        cols, factor = deg, math.pi / 180.0
+    else:
+        raise DataFileError(
+            f"{path}: expected columns {', '.join(rad)} [rad] or {', '.join(deg)} [deg], "
+            f"found {header}"
+        )
+    groups: dict[str, list[list[float]]] = {}
+    for k, row in enumerate(rows, start=2):
+        try:
+            values = [float(row[c]) * factor for c in cols]
+        except (TypeError, ValueError) as exc:
+            raise DataFileError(f"{path} line {k}: not a number ({exc})") from exc
+        groups.setdefault(row.get("posture") or "measured", []).append(values)
+    return {name: np.array(v) for name, v in groups.items()}
+
+
 def run(args: argparse.Namespace) -> int:
-    """Placeholder: report that the subcommand is not implemented."""
-    print("armposture view: not implemented yet")
-    return 1
+    """Build the scene, then serve it (or export it)."""
+    import numpy as np
+
+    from .. import load_exo_ul7
+    from ..exceptions import InputError
+    from ..viz import ArmViewer
+
+    arm = load_exo_ul7(args.side, body_mass=args.mass, height=args.height)
+    mouth = None
+    if not args.no_mouth:
+        try:
+            from ..criteria import mouth_target
+
+            mouth = arm.shoulder + mouth_target(args.height, args.side)
+        except ImportError:  # criteria not installed: no target
+            mouth = None
+    viewer = ArmViewer(arm, serve=args.export is None)
+    try:
+        still: dict[str, np.ndarray] = {}
+        moving: dict[str, np.ndarray] = {}
+        if args.q_deg is not None:
+            if len(args.q_deg) != arm.nq:
+                raise InputError(f"--q-deg needs {arm.nq} angles, got {len(args.q_deg)}")
+            still["measured"] = np.radians(args.q_deg)
+        elif args.csv is not None:
+            for name, q in _read_csv(args.csv, arm.nq).items():
+                (still if len(q) == 1 else moving)[name] = q[0] if len(q) == 1 else q
+        else:
+            wrist = np.array(args.wrist if args.wrist is not None else (0.15, 0.4, -0.2))
+            if mouth is not None:
+                from ..criteria import criterion_one
+
+                phi = float(criterion_one(arm.shoulder, wrist, mouth))
+                still["criterion_1"] = arm.inverse(wrist, phi, limits="ignore")
+                print(f"Criterion I swivel angle: {math.degrees(phi):.1f} deg")
+            for deg in args.swivel_deg:
+                still[f"swivel {deg:+g} deg"] = arm.inverse(wrist, math.radians(deg),
+                                                           limits="ignore")
+            if not still:
+                still["lowest elbow"] = arm.inverse(wrist, 0.0, limits="ignore")
+        for name, q in still.items():
+            viewer.add_posture(name, q, elbow_circle=True, swivel=True,
+                               manipulability=args.manipulability)
+        if mouth is not None:
+            viewer.add_target(mouth)
+        if moving:
+            viewer.animate(moving, fps=args.fps, repetitions=1000)
+        if args.export:
+            path = viewer.save_html(args.export, title=f"armposture view ({args.side} arm)")
+            print(f"wrote {path}")
+            return 0
+        print(f"viewer: {viewer.url}  (127.0.0.1 only; Ctrl-C to stop)", flush=True)
+        deadline = None if args.seconds is None else time.monotonic() + args.seconds
+        while deadline is None or time.monotonic() < deadline:
+            time.sleep(0.2)
+        return 0
+    finally:
+        viewer.close()

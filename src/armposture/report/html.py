@@ -9,7 +9,9 @@ from __future__ import annotations
 
 import csv
 import html
+import json
 import math
+import re
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
@@ -29,7 +31,10 @@ td.num { text-align: right; font-variant-numeric: tabular-nums; white-space: now
 .status-ok { color: #1a7f37; font-weight: 600; }
 .status-failed { color: #cf222e; font-weight: 600; }
 .status-not-available, .status-skipped { color: #9a6700; font-weight: 600; }
-figure { margin: 1em 0; } figure img { max-width: 100%; border: 1px solid #eee; }
+.figures { display: grid; grid-template-columns: repeat(auto-fill, minmax(440px, 1fr));
+  gap: 1em; }
+figure { margin: 0.5em 0; } figure img { max-width: 100%; border: 1px solid #eee; }
+.scroll { overflow-x: auto; max-width: 100%; }
 figcaption { color: #444; font-size: 13.5px; }
 pre.error { background: #fff5f5; border: 1px solid #f3c4c4; padding: 0.6em; overflow-x: auto;
   font-size: 12px; }
@@ -53,9 +58,25 @@ def format_value(value: Any) -> str:
     return str(value)
 
 
+_BOUND = re.compile(r"^\s*(<=|>=|<|>|≤|≥)\s*([-+]?\d+(?:\.\d*)?(?:[eE][-+]?\d+)?)\s*$")
+
+
 def difference(ours: Any, paper: Any) -> str:
-    """``ours - paper`` when both are numbers, otherwise an empty string."""
+    """``ours - paper`` when both are numbers; for a bound (``"< 5"``) whether ours is inside.
+
+    Returns:
+        For example ``"-0.5 (-17 %)"``, ``"inside (2.16 < 5)"``, or ``""`` when the two
+        cannot be compared as numbers.
+    """
     numbers = (int, float)
+    if isinstance(ours, numbers) and not isinstance(ours, bool) and isinstance(paper, str):
+        match = _BOUND.match(paper)
+        if match and math.isfinite(float(ours)):
+            op, bound = match.group(1), float(match.group(2))
+            inside = {"<": ours < bound, "<=": ours <= bound, "≤": ours <= bound,
+                      ">": ours > bound, ">=": ours >= bound, "≥": ours >= bound}[op]
+            verdict = "inside" if inside else "OUTSIDE"
+            return f"{verdict} ({format_value(float(ours))} {op} {bound:g})"
     if isinstance(ours, numbers) and isinstance(paper, numbers) and not isinstance(
         ours, bool
     ) and not isinstance(paper, bool):
@@ -91,16 +112,31 @@ def _comparisons_table(section) -> str:
             "</tr>"
         )
     return (
-        "<h3>Our numbers next to the paper's</h3>"
+        "<h3>Our numbers next to the paper's</h3><div class='scroll'>"
         "<table><tr><th>Quantity</th><th>Ours</th><th>Paper</th><th>Unit</th>"
         "<th>Difference (ours &minus; paper)</th><th>Why they differ</th><th>Source</th></tr>"
         + "".join(rows)
-        + "</table>"
+        + "</table></div>"
     )
 
 
-def _csv_preview(root: Path, rel: Path) -> str:
+def _json_preview(path: Path, rel: Path) -> str:
+    try:
+        text = json.dumps(json.loads(path.read_text(encoding="utf-8")), indent=1)
+    except (OSError, ValueError) as exc:
+        return f"<p>{_esc(rel)} cannot be read: {_esc(exc)}</p>"
+    lines = text.splitlines()
+    more = f"\n... {len(lines) - 40} more lines" if len(lines) > 40 else ""
+    shown = _esc("\n".join(lines[:40]) + more)
+    return f"<details><summary>show</summary><pre>{shown}</pre></details>"
+
+
+def _table_preview(root: Path, rel: Path) -> str:
     path = root / rel
+    if path.suffix.lower() == ".json":
+        return _json_preview(path, rel)
+    if path.suffix.lower() not in (".csv", ".txt"):
+        return ""
     try:
         with open(path, newline="", encoding="utf-8") as handle:
             rows = list(csv.reader(handle))
@@ -115,9 +151,10 @@ def _csv_preview(root: Path, rel: Path) -> str:
         if len(body) > len(shown) else ""
     )
     return (
-        "<table><tr>" + "".join(f"<th>{_esc(h)}</th>" for h in head) + "</tr>"
+        "<div class='scroll'><table><tr>" + "".join(f"<th>{_esc(h)}</th>" for h in head)
+        + "</tr>"
         + "".join("<tr>" + "".join(f"<td>{_esc(v)}</td>" for v in r) + "</tr>" for r in shown)
-        + "</table>" + more
+        + "</table></div>" + more
     )
 
 
@@ -144,15 +181,18 @@ def _section_html(outcome, root: Path) -> str:
     if section is not None:
         parts.append(f"<p>{_esc(section.summary)}</p>")
         parts.append(_comparisons_table(section))
-        for rel, caption in section.figures:
-            parts.append(
-                f'<figure><img src="{_esc(Path(rel).as_posix())}" alt="{_esc(caption)}">'
-                f"<figcaption>{_esc(caption)}</figcaption></figure>"
-            )
+        if section.figures:
+            parts.append("<div class='figures'>")
+            for rel, caption in section.figures:
+                parts.append(
+                    f'<figure><img src="{_esc(Path(rel).as_posix())}" alt="{_esc(caption)}">'
+                    f"<figcaption>{_esc(caption)}</figcaption></figure>"
+                )
+            parts.append("</div>")
         for caption, rel in section.tables.items():
             parts.append(
                 f'<h3>{_esc(caption)}</h3><p class="meta"><a href="{_esc(Path(rel).as_posix())}">'
-                f"{_esc(Path(rel).as_posix())}</a></p>" + _csv_preview(root, Path(rel))
+                f"{_esc(Path(rel).as_posix())}</a></p>" + _table_preview(root, Path(rel))
             )
         if section.metrics:
             rows = "".join(
@@ -161,7 +201,8 @@ def _section_html(outcome, root: Path) -> str:
             )
             parts.append(
                 "<details><summary>All metrics of this study "
-                f"({len(section.metrics)})</summary><table>{rows}</table></details>"
+                f"({len(section.metrics)})</summary><div class='scroll'><table>{rows}</table>"
+                "</div></details>"
             )
     for rel, scene_title in outcome.scene_files:
         parts.append(

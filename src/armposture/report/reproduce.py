@@ -161,27 +161,47 @@ def _export_scene(scene: PostureScene, path: Path) -> None:
     viewer.save_html(path, title=scene.title, caption=scene.caption)
 
 
-def _default_scene() -> PostureScene:
-    """The scene shown when no study supplies one: EXO-UL7 postures from its inverse.
+def _default_scenes(quick: bool) -> list[PostureScene]:
+    """The 3D views made by the report itself when no study supplies postures.
 
-    Criterion I and II predictions come from the studies; this stand-in shows the
-    arm's redundancy for one wrist position: the lowest elbow (phi = 0) and the elbow
-    raised laterally by 30 and 60 degrees.
+    Criterion I (:func:`armposture.criteria.criterion_one`, the closed form toward the
+    mouth target of :func:`armposture.criteria.mouth_target`) on the EXO-UL7 right arm
+    of the default subject (1.75 m): one still posture next to the lowest elbow
+    (``phi = 0``), and an animation along a straight reach from a rest position to a
+    target in front of the shoulder.
     """
     from .. import load_exo_ul7
+    from ..criteria import criterion_one, mouth_target
 
     arm = load_exo_ul7("right")
-    reach = 0.8 * (arm.upper_arm_length + arm.forearm_length)
-    wrist = np.array([0.15, 0.55, -0.35])
-    wrist = reach * wrist / np.linalg.norm(wrist)
-    postures = {f"swivel {deg:+d} deg": arm.inverse(wrist, math.radians(deg))
-                for deg in (0, -30, -60)}
-    return PostureScene(
-        title="EXO-UL7 right arm: one wrist position, three swivel angles",
-        postures={k: np.asarray(v, float) for k, v in postures.items()},
-        caption="no study supplied predicted postures; the elbow circle and swivel "
-        "angles of the arm's inverse kinematics are shown instead",
+    mouth = arm.shoulder + mouth_target(1.75, "right")
+    reach = arm.upper_arm_length + arm.forearm_length
+    wrist = arm.shoulder + 0.8 * reach * np.array([0.35, 0.75, -0.56]) / np.linalg.norm(
+        [0.35, 0.75, -0.56])
+    phi = float(criterion_one(arm.shoulder, wrist, mouth))
+    still = PostureScene(
+        title="Criterion I prediction for one wrist position (EXO-UL7 right arm)",
+        postures={"criterion_1": np.asarray(arm.inverse(wrist, phi, limits="ignore"), float),
+                  "lowest elbow (phi = 0)": np.asarray(
+                      arm.inverse(wrist, 0.0, limits="ignore"), float)},
+        target=mouth,
+        caption=f"Criterion I swivel angle {np.degrees(phi):.1f} deg; the sector shows it, "
+        "measured from the lowest elbow on the elbow circle",
     )
+    frames = 20 if quick else 60
+    start = arm.shoulder + np.array([0.05, 0.12, -0.9 * reach])
+    end = arm.shoulder + 0.85 * reach * np.array([0.2, 0.95, 0.0])
+    s = np.linspace(0.0, 1.0, frames)
+    path = start + (end - start) * (10 * s**3 - 15 * s**4 + 6 * s**5)[:, None]  # min-jerk
+    swivel = np.asarray(criterion_one(arm.shoulder, path, mouth), float)
+    traj = np.stack([np.asarray(arm.inverse(w, p, limits="ignore"), float)
+                     for w, p in zip(path, swivel, strict=True)])
+    moving = PostureScene(
+        title="Criterion I along a reach (animation)",
+        postures={"criterion_1": traj}, target=mouth, fps=frames / 2.0,
+        caption="minimum-jerk straight wrist path; the elbow follows Criterion I",
+    )
+    return [still, moving]
 
 
 def _prepare_destination(out: Path) -> None:
@@ -270,7 +290,7 @@ def reproduce(
                 bar.update()
             bar.set_description("3D scenes and page")
             if scenes:
-                _export_scenes(outcomes, build)
+                _export_scenes(outcomes, build, quick)
             elapsed = time.perf_counter() - started
             meta = {
                 "armposture_version": _version(),
@@ -322,13 +342,13 @@ def _run_study(key: str, target, build: Path, quick: bool, bar) -> StudyOutcome:
     return StudyOutcome(key, "ok", time.perf_counter() - t0, section=section)
 
 
-def _export_scenes(outcomes: list[StudyOutcome], build: Path) -> None:
+def _export_scenes(outcomes: list[StudyOutcome], build: Path, quick: bool) -> None:
     scenes_dir = build / "scenes"
     supplied = [(o, s) for o in outcomes if o.section for s in o.section.scenes]
     if not supplied:
         holder = StudyOutcome("scene", "ok")
         try:
-            supplied = [(holder, _default_scene())]
+            supplied = [(holder, scene) for scene in _default_scenes(quick)]
         except (ImportError, AttributeError) as exc:  # no arm model in this installation
             holder.status = "not available"
             holder.error = f"no scene could be made: {type(exc).__name__}: {exc}"
@@ -336,8 +356,10 @@ def _export_scenes(outcomes: list[StudyOutcome], build: Path) -> None:
             holder.status = "failed"
             holder.error = f"no scene could be made: {type(exc).__name__}: {exc}"
         outcomes.append(holder)
-        holder.section = Section("scene", "3D view of postures",
-                                 "Offline meshcat view (no study supplied postures).")
+        holder.section = Section(
+            "scene", "3D views of predicted postures",
+            "Offline meshcat pages made by the report (no study supplied postures): "
+            "Criterion I on the EXO-UL7 right arm of the default subject.")
     for i, (outcome, scene) in enumerate(supplied):
         path = scenes_dir / f"{outcome.key}_{i}.html"
         try:

@@ -1,0 +1,188 @@
+"""``armposture reproduce``: the report, missing and failing studies, interrupted runs."""
+
+from __future__ import annotations
+
+import json
+import os
+import re
+import signal
+import subprocess
+import sys
+import textwrap
+import time
+from pathlib import Path
+
+import pytest
+
+from armposture.exceptions import InputError
+from armposture.report import Comparison, Section
+from armposture.report.reproduce import MARKER_FILE, STUDIES, reproduce
+
+
+def _figure(path: Path) -> Path:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(3, 2))
+    ax.plot([0, 1, 2], [0, 1, 4])
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path)
+    plt.close(fig)
+    return path
+
+
+def good_study(out_dir: Path, *, quick: bool, progress=None) -> Section:
+    if progress:
+        progress("drawing the figure")
+    fig = _figure(out_dir / "curve.png")
+    table = out_dir / "numbers.csv"
+    table.write_text("target,swivel_deg\n1,-30.5\n2,-12.0\n", encoding="utf-8")
+    return Section(
+        key="good", title="A good study", summary=f"simulated data, quick={quick}",
+        figures=[(fig, "the curve")], tables={"numbers": table},
+        comparisons=[Comparison("median error", 2.5, 3.0, "deg", "fewer targets", "004 Fig 12"),
+                     Comparison("trend", "yes", "yes")],
+        metrics={"median_error_deg": 2.5, "undefined": float("nan")},
+    )
+
+
+def failing_study(out_dir: Path, *, quick: bool, progress=None) -> Section:
+    raise ValueError("a bug in this study")
+
+
+def interrupted_study(out_dir: Path, *, quick: bool, progress=None) -> Section:
+    _figure(out_dir / "half.png")
+    raise KeyboardInterrupt
+
+
+def not_a_section(out_dir: Path, *, quick: bool, progress=None):
+    return {"title": "wrong type"}
+
+
+def _leftovers(parent: Path) -> list[str]:
+    return [p.name for p in parent.iterdir() if ".building-" in p.name or ".old-" in p.name]
+
+
+def test_report_has_every_figure_table_and_comparison(tmp_path, capsys):
+    out = tmp_path / "report"
+    report = reproduce(out, quick=True, scenes=False, studies={
+        "good": good_study, "missing": "armposture._no_such_study", "broken": failing_study,
+        "wrong": not_a_section})
+    status = {o.key: o.status for o in report.outcomes}
+    assert status == {"good": "ok", "missing": "not available", "broken": "failed",
+                      "wrong": "failed"}
+    assert not report.ok
+    page = (out / "index.html").read_text(encoding="utf-8")
+    assert '<meta name="armposture-report" content="complete">' in page
+    images = re.findall(r'<img src="([^"]+)"', page)
+    assert images == ["good/curve.png"]
+    assert all((out / rel).stat().st_size > 1000 for rel in images)
+    assert "the curve" in page and "-30.5" in page  # caption and CSV preview
+    assert "-0.5 (-17 %)" in page  # our 2.5 against the paper's 3.0
+    assert "fewer targets" in page and "004 Fig 12" in page
+    assert "not available" in page and "a bug in this study" in page
+    metrics = json.loads((out / "metrics.json").read_text(encoding="utf-8"))
+    assert metrics["complete"] is True and metrics["quick"] is True
+    good = metrics["studies"]["good"]
+    assert good["metrics"] == {"median_error_deg": 2.5, "undefined": None}
+    assert good["comparisons"][0]["paper"] == 3.0
+    assert metrics["studies"]["broken"]["status"] == "failed"
+    assert (out / MARKER_FILE).exists()
+    assert _leftovers(tmp_path) == []
+    # progress is shown while it runs
+    assert "good" in capsys.readouterr().err
+
+
+def test_interrupted_run_leaves_nothing_that_looks_complete(tmp_path):
+    out = tmp_path / "report"
+    with pytest.raises(KeyboardInterrupt):
+        reproduce(out, quick=True, scenes=False, show_progress=False,
+                  studies={"good": good_study, "interrupted": interrupted_study})
+    assert not out.exists()
+    assert _leftovers(tmp_path) == []
+
+
+def test_interrupted_rerun_keeps_the_previous_report(tmp_path):
+    out = tmp_path / "report"
+    reproduce(out, quick=True, scenes=False, show_progress=False, studies={"good": good_study})
+    before = (out / "index.html").read_bytes()
+    with pytest.raises(KeyboardInterrupt):
+        reproduce(out, quick=True, scenes=False, show_progress=False,
+                  studies={"interrupted": interrupted_study})
+    assert (out / "index.html").read_bytes() == before
+    assert not (out / "interrupted").exists()
+    assert _leftovers(tmp_path) == []
+    # a finished rerun replaces it
+    reproduce(out, quick=False, scenes=False, show_progress=False, studies={"good": good_study})
+    assert "default size" in (out / "index.html").read_text(encoding="utf-8")
+
+
+def test_a_killed_run_leaves_no_index(tmp_path):
+    """SIGKILL cannot be cleaned up after: the hidden build folder then has no index.html."""
+    script = tmp_path / "slow.py"
+    script.write_text(textwrap.dedent(f"""
+        import time, sys
+        sys.path.insert(0, {str(Path(__file__).parent)!r})
+        from armposture.report.reproduce import reproduce
+        from test_reproduce import good_study
+        def slow(out_dir, *, quick, progress=None):
+            (out_dir / "started").write_text("x")
+            time.sleep(60)
+        reproduce({str(tmp_path / "report")!r}, scenes=False, show_progress=False,
+                  studies={{"good": good_study, "slow": slow}})
+    """), encoding="utf-8")
+    proc = subprocess.Popen([sys.executable, str(script)])
+    try:
+        deadline = time.monotonic() + 30
+        while time.monotonic() < deadline:
+            if list(tmp_path.glob(".report.building-*/slow/started")):
+                break
+            time.sleep(0.05)
+        else:
+            pytest.fail("the slow study never started")
+    finally:
+        os.kill(proc.pid, signal.SIGKILL)
+        proc.wait()
+    assert not (tmp_path / "report").exists()
+    builds = list(tmp_path.glob(".report.building-*"))
+    assert len(builds) == 1 and (builds[0] / "good" / "curve.png").exists()
+    assert not (builds[0] / "index.html").exists()
+
+
+def test_refuses_to_overwrite_a_folder_that_is_not_a_report(tmp_path):
+    out = tmp_path / "thesis"
+    out.mkdir()
+    (out / "chapter1.tex").write_text("precious", encoding="utf-8")
+    with pytest.raises(InputError, match="not an armposture report"):
+        reproduce(out, quick=True, scenes=False, show_progress=False,
+                  studies={"good": good_study})
+    assert (out / "chapter1.tex").read_text(encoding="utf-8") == "precious"
+    with pytest.raises(InputError, match="unknown studies"):
+        reproduce(tmp_path / "r", only=["nope"], studies={"good": good_study})
+
+
+def test_cli_quick_run_of_the_real_studies(tmp_path):
+    """The main job on the embedded defaults: every available study, small."""
+    out = tmp_path / "report"
+    t0 = time.perf_counter()
+    r = subprocess.run([sys.executable, "-m", "armposture", "reproduce", "-o", str(out),
+                        "--quick"], capture_output=True, text=True, timeout=300)
+    elapsed = time.perf_counter() - t0
+    assert r.returncode in (0, 1), r.stderr
+    page = (out / "index.html").read_text(encoding="utf-8")
+    metrics = json.loads((out / "metrics.json").read_text(encoding="utf-8"))
+    assert set(STUDIES) <= set(metrics["studies"])
+    for key, entry in metrics["studies"].items():
+        assert entry["status"] in ("ok", "not available", "failed", "skipped"), key
+        for fig in entry.get("figures", []):
+            assert (out / fig).is_file(), fig
+            assert f'src="{fig}"' in page
+        for scene in entry.get("scenes", []):
+            assert (out / scene).is_file()
+    failed = {k: e.get("error") for k, e in metrics["studies"].items() if e["status"] == "failed"}
+    assert r.returncode == (1 if failed else 0), (failed, r.stdout)
+    assert "report:" in r.stdout
+    print(f"reproduce --quick: {elapsed:.1f} s, studies "
+          f"{ {k: e['status'] for k, e in metrics['studies'].items()} }")
