@@ -15,10 +15,16 @@ gravity ``(0, 0, -9.81)`` on the anthropometric arm, wrist joints locked):
 
 The cost of the step is ``C = sum_i |W_i|`` over joints 1-4 (eq 103). At each step
 :func:`criterion_two` picks the swivel angle of the next wrist sample that
-minimises ``C``, searching the **whole** feasible swivel set (the exact intervals
-of ``Arm.feasible_swivel``) on a grid, then refining in the best grid cell
-(bounded Brent), so that no local minimum traps the search (up to minima
-narrower than a grid step).
+minimises ``C``, searching the **whole** swivel circle on a grid (step
+``search.resolution`` of ``criteria/criterion_two.toml``, 2 degrees), every grid
+angle whose posture violates a joint limit excluded, then refining in the best
+grid cell by one parabolic-interpolation step (kept only if it lowers the cost).
+No local minimum can trap the search: the answer is the global minimum over the
+feasible set up to the grid step (a minimum narrower than a grid step can be
+missed). The postures are those of the inverse-kinematics branch continuous
+with the previous step (:mod:`~armposture.criteria.swivel_fan`); for the EXO-UL7
+the other branches (elbow hyper-extension, the mirrored shoulder solution) are
+outside the joint limits over the workspace.
 
 Joint velocities and accelerations along the chosen path are backward
 differences, ``q'_k+1 = (q_k+1 - q_k)/dt`` and ``q''_k+1 = (q'_k+1 - q'_k)/dt``, of
@@ -42,6 +48,7 @@ from .._validation import as_array, as_vectors
 from ..exceptions import InputError, JointLimitError, UnreachableError
 from .config import CriterionTwoConfig, load_criterion_two
 from .filtering import SmoothedTrajectory, check_time, smooth_trajectory
+from .swivel_fan import SwivelFan
 
 __all__ = [
     "joint_work",
@@ -128,18 +135,18 @@ class LockedWristDynamics:
         """
         q = np.asarray(q, dtype=np.float64)
         shape = q.shape[:-1]
-        qf = q.reshape(-1, 4)
-        vf = np.asarray(qd, dtype=np.float64).reshape(-1, 4)
-        af = np.asarray(qdd, dtype=np.float64).reshape(-1, 4)
-        out = np.empty((qf.shape[0], len(self.index)))
+        n = int(np.prod(shape)) if shape else 1
+        qf = np.empty((n, self.model.nq))
+        qf[:, :4] = q.reshape(-1, 4)
+        qf[:, 4:] = self.locked
+        vf = np.zeros((n, self.model.nv))
+        vf[:, :4] = np.asarray(qd, dtype=np.float64).reshape(-1, 4)
+        af = np.zeros((n, self.model.nv))
+        af[:, :4] = np.asarray(qdd, dtype=np.float64).reshape(-1, 4)
         rnea, model, data = self._pin.rnea, self.model, self.data
-        qb, vb, ab = self._q, self._v, self._a
-        qb[4:] = self.locked
-        for k in range(qf.shape[0]):
-            qb[:4] = qf[k]
-            vb[:4] = vf[k]
-            ab[:4] = af[k]
-            out[k] = rnea(model, data, qb, vb, ab)[self.index]
+        full = np.array([rnea(model, data, qk, vk, ak) for qk, vk, ak in zip(qf, vf, af,
+                                                                             strict=True)])
+        out = full[:, self.index]
         return out.reshape(shape + (len(self.index),))
 
 
@@ -206,7 +213,13 @@ def initial_state(
     dt = float(smoothed.time[1] - smoothed.time[0])
     w, wd, wdd = smoothed.position[0], smoothed.velocity[0], smoothed.acceleration[0]
     pts = np.stack([w - dt * wd + 0.5 * dt * dt * wdd, w, w + dt * wd + 0.5 * dt * dt * wdd])
-    q = np.asarray(arm.inverse(pts, np.full(3, swivel)))[:, :4]
+    try:
+        q = np.asarray(arm.inverse(pts, np.full(3, swivel)))[:, :4]
+    except JointLimitError as exc:
+        raise JointLimitError(
+            f"initial swivel angle {swivel:.4f} rad: no posture inside the joint limits at the "
+            f"first wrist sample ({exc})"
+        ) from None
     q_minus, q0, q_plus = _unwrap_to(q[0], q[1]), q[1], _unwrap_to(q[2], q[1])
     return q0, (q_plus - q_minus) / (2 * dt), (q_plus - 2 * q0 + q_minus) / (dt * dt)
 
@@ -216,74 +229,78 @@ def _unwrap_to(q: np.ndarray, ref: np.ndarray) -> np.ndarray:
     return ref + _wrap(q - ref)
 
 
-def _grid(intervals, resolution: float) -> np.ndarray:
-    pieces = []
-    for low, high in intervals:
-        n = max(int(math.ceil((high - low) / resolution)), 1)
-        pieces.append(np.linspace(low, high, n + 1))
-    return np.concatenate(pieces) if pieces else np.empty(0)
+def _parabola_vertex(grid: np.ndarray, cost: np.ndarray, best: int) -> float | None:
+    """Vertex of the parabola through the best grid point and its two neighbours.
+
+    The grid is periodic (the whole circle). Returns None when a neighbour is
+    infeasible or the three points are not convex.
+    """
+    n = grid.size
+    lo, hi = cost[(best - 1) % n], cost[(best + 1) % n]
+    mid = cost[best]
+    if not (np.isfinite(lo) and np.isfinite(hi)):
+        return None
+    curvature = lo - 2.0 * mid + hi
+    if curvature <= 0.0:
+        return None
+    h = 2.0 * math.pi / n
+    return float(grid[best] + 0.5 * h * (lo - hi) / curvature)
 
 
 class _Stepper:
-    """One greedy step of Criterion II, with buffers reused across steps."""
+    """One greedy step of Criterion II, with the model data and buffers reused."""
 
     def __init__(self, arm: Any, config: CriterionTwoConfig) -> None:
         self.arm = arm
         self.config = config
         self.dynamics = LockedWristDynamics(arm, config.joints, config.locked_wrist)
         self.sel = self.dynamics.index
+        self.fan = SwivelFan(arm)
+        n = int(math.ceil(2.0 * math.pi / config.resolution - 1e-9))
+        self.grid = -math.pi + np.arange(n) * (2.0 * math.pi / n)
+        self.step_size = 2.0 * math.pi / n
 
-    def evaluate(self, wrist, swivels, q_prev, qd_prev, tau_prev, dt):
-        """Cost, q, qd, qdd, tau for candidate swivel angles ``(N,)``."""
-        swivels = np.atleast_1d(swivels)
-        q = np.asarray(self.arm.inverse(np.broadcast_to(wrist, swivels.shape + (3,)), swivels))
-        q = q[..., :4]
-        q = q_prev + _wrap(q - q_prev)  # no artificial 2 pi jumps in dq
-        qd = (q - q_prev) / dt
-        qdd = (qd - qd_prev) / dt
-        tau = self.dynamics.torques(q, qd, qdd)
-        cost = step_work(tau_prev, tau, (q - q_prev)[..., self.sel])
-        return cost, q, qd, qdd, tau
-
-    def step(self, wrist, q_prev, qd_prev, tau_prev, dt, index: int):
+    def reference(self, wrist, phi_prev, q_prev, index: int) -> np.ndarray:
+        """One IK solution at the new wrist, continuous with the previous joints."""
         try:
-            intervals = self.arm.feasible_swivel(wrist)
+            q = self.arm.inverse(wrist, phi_prev, q_reference=self.dynamics.full(q_prev),
+                                 limits="ignore")
         except UnreachableError as exc:
             raise UnreachableError(f"wrist sample {index}: {exc}") from None
-        grid = _grid(intervals, self.config.resolution)
-        if grid.size == 0:
+        q = np.asarray(q, dtype=float)[:4]
+        return q_prev + _wrap(q - q_prev)
+
+    def evaluate(self, wrist, q_ref, phi_ref, swivels, q_prev, qd_prev, tau_prev, dt):
+        """Cost (inf outside the limits), q, qd, qdd, tau for candidates ``(N,)``."""
+        q, ok = self.fan.joint_angles(wrist, q_ref, swivels, phi_ref)
+        qd = (q - q_prev) / dt
+        qdd = (qd - qd_prev) / dt
+        tau = np.zeros((q.shape[0], len(self.sel)))
+        if ok.any():
+            tau[ok] = self.dynamics.torques(q[ok], qd[ok], qdd[ok])
+        cost = np.where(ok, step_work(tau_prev, tau, (q - q_prev)[:, self.sel]), np.inf)
+        return cost, q, qd, qdd, tau
+
+    def step(self, wrist, phi_prev, q_prev, qd_prev, tau_prev, dt, index: int):
+        """Best swivel angle of the next sample and its state."""
+        q_ref = self.reference(wrist, phi_prev, q_prev, index)
+        args = (q_prev, qd_prev, tau_prev, dt)
+        cost, q, qd, qdd, tau = self.evaluate(wrist, q_ref, phi_prev, self.grid, *args)
+        best = int(np.argmin(cost))
+        if not np.isfinite(cost[best]):
             raise JointLimitError(
                 f"wrist sample {index} at {np.round(wrist, 4).tolist()} m has no swivel angle "
-                "inside the joint limits."
+                "inside the joint limits (searched the whole circle in steps of "
+                f"{math.degrees(self.step_size):.3g} deg)."
             )
-        cost, q, qd, qdd, tau = self.evaluate(wrist, grid, q_prev, qd_prev, tau_prev, dt)
-        best = int(np.argmin(cost))
-        low, high = _cell(grid, best, intervals)
-        phi = float(grid[best])
-        if high > low:
-            from scipy.optimize import minimize_scalar
-
-            res = minimize_scalar(
-                lambda x: float(self.evaluate(wrist, x, q_prev, qd_prev, tau_prev, dt)[0][0]),
-                bounds=(low, high), method="bounded",
-                options={"xatol": self.config.refine_tolerance},
-            )
-            if res.fun < cost[best]:
-                phi = float(res.x)
-                c, q1, qd1, qdd1, tau1 = self.evaluate(wrist, phi, q_prev, qd_prev, tau_prev, dt)
-                return phi, float(c[0]), q1[0], qd1[0], qdd1[0], tau1[0]
-        return phi, float(cost[best]), q[best], qd[best], qdd[best], tau[best]
-
-
-def _cell(grid: np.ndarray, best: int, intervals) -> tuple[float, float]:
-    """The grid cell around ``grid[best]``, clipped to its feasible interval."""
-    phi = grid[best]
-    for low, high in intervals:
-        if low - 1e-12 <= phi <= high + 1e-12:
-            lo = grid[best - 1] if best > 0 and grid[best - 1] >= low else phi
-            hi = grid[best + 1] if best + 1 < len(grid) and grid[best + 1] <= high else phi
-            return float(max(lo, low)), float(min(hi, high))
-    return float(phi), float(phi)
+        phi, out = float(self.grid[best]), (cost[best], q[best], qd[best], qdd[best], tau[best])
+        if self.config.refine:
+            x = _parabola_vertex(self.grid, cost, best)
+            if x is not None:
+                c, q, qd, qdd, tau = self.evaluate(wrist, q_ref, phi_prev, np.array([x]), *args)
+                if c[0] < out[0]:
+                    phi, out = x, (c[0], q[0], qd[0], qdd[0], tau[0])
+        return float(_wrap(phi)), *out
 
 
 def criterion_two(
@@ -323,12 +340,6 @@ def criterion_two(
     smoothed = smooth_trajectory(time, w, config)
     _check_reach(arm, smoothed.position)
     phi0 = float(as_array(initial_swivel, "initial_swivel"))
-    intervals = arm.feasible_swivel(smoothed.position[0])
-    if not any(low - 1e-9 <= phi0 <= high + 1e-9 for low, high in intervals):
-        raise JointLimitError(
-            f"initial swivel angle {phi0:.4f} rad is outside the feasible set "
-            f"{[(round(a, 4), round(b, 4)) for a, b in intervals]} of the first wrist sample."
-        )
     stepper = _Stepper(arm, config)
     frames = w.shape[0]
     q0, qd0, qdd0 = initial_state(arm, smoothed, phi0, stepper.dynamics)
@@ -343,9 +354,9 @@ def criterion_two(
     t = smoothed.time
     for k in range(frames - 1):
         dt = float(t[k + 1] - t[k])
-        phi, c, q, qd, qdd, tau = stepper.step(smoothed.position[k + 1], qs[k], qds[k], taus[k],
-                                               dt, k + 1)
+        phi, c, q, qd, qdd, tau = stepper.step(smoothed.position[k + 1], swivel[k], qs[k],
+                                               qds[k], taus[k], dt, k + 1)
         swivel[k + 1], work[k] = phi, c
         qs[k + 1], qds[k + 1], qdds[k + 1], taus[k + 1] = q, qd, qdd, tau
-    return CriterionTwoResult(t, smoothed.position, swivel, stepper.dynamics.full(qs), qds, qdds,
-                              taus, work)
+    q_out = stepper.dynamics.full(stepper.fan.wrap_into_limits(qs))
+    return CriterionTwoResult(t, smoothed.position, swivel, q_out, qds, qdds, taus, work)

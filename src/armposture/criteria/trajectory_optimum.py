@@ -1,0 +1,225 @@
+"""Beyond the paper: Criterion II over the whole trajectory instead of step by step.
+
+Paper 004 (after Kang et al. 2005) minimises the absolute joint work of each step
+given the previous step's choice: a greedy policy. Here the sum of the same step
+costs (eq 103) over the whole trajectory is minimised at once, with casadi and
+IPOPT:
+
+* decision variables: joints 1-4 at every sample after the first (the first
+  sample's angles, velocities and torques are those of the greedy solution, so
+  both start from the same state);
+* constraints: the wrist centre (:class:`SymbolicArm.frame_position`, the arm's
+  kinematics in casadi) on the smoothed wrist sample, and the joint limits;
+* velocities and accelerations: the same backward differences as the greedy
+  search; torques: the casadi RNEA (:mod:`~armposture.criteria.symbolic_dynamics`,
+  checked against Pinocchio to 1e-9 N m);
+* cost: ``sum_k sum_i |W_i|``, with eqs 101-102 written as one expression,
+  ``|W_i| = |dq| (|a| + |b| - 2 max(0, -ab) / (|a| + |b|)) / 2`` for the torques
+  ``a = T_k``, ``b = T_k+1`` (both branches of eq 102 give this; at a zero of the
+  torque they meet). IPOPT needs derivatives, so ``|x|`` is replaced by
+  ``sqrt(x^2 + eps^2)`` and ``max(0, x)`` by ``(x + sqrt(x^2 + eps^2))/2``, with
+  small ``eps`` (documented below); the answer is then **re-evaluated with the
+  exact eqs 101-103 and Pinocchio's RNEA**, so the reported totals of both
+  methods are the same exact cost.
+
+IPOPT starts from the greedy solution; it finds a local optimum of the smoothed
+problem, so the trajectory optimum is never worse than the greedy start in the
+smoothed cost and, in the exact cost, is reported as measured.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from ..exceptions import ArmPostureError
+from .config import CriterionTwoConfig, load_criterion_two
+from .criterion_two import CriterionTwoResult, LockedWristDynamics, criterion_two, step_work
+from .symbolic_dynamics import SymbolicArm
+
+__all__ = ["TrajectoryOptimum", "trajectory_optimum", "path_costs"]
+
+#: Smoothing of |x| for torques [N m] and joint steps [rad] in the IPOPT cost.
+EPS_TORQUE = 1e-3
+EPS_ANGLE = 1e-6
+
+
+@dataclass
+class TrajectoryOptimum:
+    """Criterion II optimised over the whole trajectory, next to the greedy answer.
+
+    Attributes:
+        greedy: the per-step answer (:func:`criterion_two`).
+        swivel: optimal swivel angles, shape ``(frames,)`` [rad].
+        q: joint angles, shape ``(frames, 7)`` [rad].
+        work: exact step costs (eq 103 with Pinocchio torques), ``(frames - 1,)`` [J].
+        greedy_work: the greedy step costs, recomputed the same way, ``(frames - 1,)``.
+        solver_status: IPOPT's return status.
+        iterations: IPOPT iterations.
+        max_wrist_error: largest distance of the optimum's wrist from the samples [m].
+    """
+
+    greedy: CriterionTwoResult
+    swivel: np.ndarray
+    q: np.ndarray
+    work: np.ndarray
+    greedy_work: np.ndarray
+    solver_status: str
+    iterations: int
+    max_wrist_error: float
+
+    @property
+    def total_work(self) -> float:
+        """Exact total absolute work of the trajectory optimum [J]."""
+        return float(self.work.sum())
+
+    @property
+    def greedy_total_work(self) -> float:
+        """Exact total absolute work of the greedy answer [J]."""
+        return float(self.greedy_work.sum())
+
+    def swivel_difference(self) -> np.ndarray:
+        """Optimum minus greedy swivel angle, wrapped to ``(-pi, pi]``, ``(frames,)`` [rad]."""
+        d = self.swivel - self.greedy.swivel
+        return (d + np.pi) % (2 * np.pi) - np.pi
+
+
+def path_costs(
+    time: np.ndarray, q4: np.ndarray, qd0: np.ndarray, tau0: np.ndarray,
+    dynamics: LockedWristDynamics,
+) -> tuple[np.ndarray, np.ndarray]:
+    """Exact step costs (eqs 101-103, Pinocchio RNEA) of a joint path.
+
+    Velocities and accelerations are the backward differences of
+    :mod:`~armposture.criteria.criterion_two`; the first sample's velocity and torque
+    are given (the common initial state).
+
+    Args:
+        time: shape ``(frames,)`` [s].
+        q4: joints 1-4, shape ``(frames, 4)`` [rad].
+        qd0: velocity at the first sample, shape ``(4,)`` [rad/s].
+        tau0: torques at the first sample, shape ``(n,)`` [N m].
+        dynamics: the locked-wrist RNEA.
+
+    Returns:
+        ``(costs (frames - 1,) [J], torques (frames, n) [N m])``.
+    """
+    dt = np.diff(time)
+    qd = np.empty_like(q4)
+    qd[0] = qd0
+    qd[1:] = np.diff(q4, axis=0) / dt[:, None]
+    qdd = np.empty_like(q4)
+    qdd[1:] = np.diff(qd, axis=0) / dt[:, None]
+    tau = np.empty((q4.shape[0], len(dynamics.index)))
+    tau[0] = tau0
+    tau[1:] = dynamics.torques(q4[1:], qd[1:], qdd[1:])
+    dq = np.diff(q4, axis=0)[:, dynamics.index]
+    return step_work(tau[:-1], tau[1:], dq), tau
+
+
+def trajectory_optimum(
+    arm: Any,
+    time: Any,
+    wrist: Any,
+    initial_swivel: float,
+    *,
+    config: CriterionTwoConfig | None = None,
+    greedy: CriterionTwoResult | None = None,
+    max_iter: int = 300,
+    tol: float = 1e-8,
+    verbose: bool = False,
+) -> TrajectoryOptimum:
+    """Minimise the total absolute joint work of a trajectory with IPOPT.
+
+    Args:
+        arm: an :class:`armposture.Arm`.
+        time: time stamps, shape ``(frames,)`` [s].
+        wrist: wrist centres, shape ``(frames, 3)`` [m].
+        initial_swivel: swivel angle at the first sample [rad].
+        config: Criterion II parameters (filter, joints, locked wrist).
+        greedy: an already computed :func:`criterion_two` answer for the same input
+            (computed if None); it is the initial guess and the comparison.
+        max_iter: IPOPT iteration limit.
+        tol: IPOPT tolerance.
+        verbose: print IPOPT's log.
+
+    Returns:
+        A :class:`TrajectoryOptimum`.
+
+    Raises:
+        ArmPostureError: IPOPT fails without a usable point (the message gives its
+            status).
+    """
+    import casadi as ca
+
+    config = config or load_criterion_two()
+    greedy = greedy or criterion_two(arm, time, wrist, initial_swivel, config=config)
+    t = greedy.time
+    target = greedy.wrist
+    frames = t.shape[0]
+    dyn = LockedWristDynamics(arm, config.joints, config.locked_wrist)
+    sym = SymbolicArm(arm.model, frame="wrist")
+    sel = [j - 1 for j in config.joints]
+    locked = ca.DM(np.asarray(config.locked_wrist))
+    zeros3 = ca.DM.zeros(3)
+
+    n_var = frames - 1
+    x = ca.SX.sym("x", 4 * n_var)
+    q_all = [ca.DM(greedy.q[0, :4])] + [x[4 * k: 4 * k + 4] for k in range(n_var)]
+    qd_prev = ca.DM(greedy.qd[0])
+    tau_prev = ca.DM(greedy.torque[0])
+    cost = 0
+    g = []
+    for k in range(1, frames):
+        dt = float(t[k] - t[k - 1])
+        qk = q_all[k]
+        qd = (qk - q_all[k - 1]) / dt
+        qdd = (qd - qd_prev) / dt
+        tau_full = sym.rnea(ca.vertcat(qk, locked), ca.vertcat(qd, zeros3),
+                            ca.vertcat(qdd, zeros3))
+        tau = ca.vertcat(*[tau_full[i] for i in sel])
+        dq = ca.vertcat(*[qk[i] - q_all[k - 1][i] for i in sel])
+        a, b = tau_prev, tau
+        abs_a = ca.sqrt(a * a + EPS_TORQUE**2)
+        abs_b = ca.sqrt(b * b + EPS_TORQUE**2)
+        neg = -a * b
+        pos_part = 0.5 * (neg + ca.sqrt(neg * neg + EPS_TORQUE**4))
+        gfun = abs_a + abs_b - 2.0 * pos_part / (abs_a + abs_b)
+        abs_dq = ca.sqrt(dq * dq + EPS_ANGLE**2)
+        cost = cost + ca.sum1(0.5 * abs_dq * gfun)
+        g.append(sym.frame_position(ca.vertcat(qk, locked)) - ca.DM(target[k]))
+        qd_prev, tau_prev = qd, tau
+    nlp = {"x": x, "f": cost, "g": ca.vertcat(*g)}
+    opts = {
+        "ipopt.max_iter": max_iter,
+        "ipopt.tol": tol,
+        "ipopt.print_level": 5 if verbose else 0,
+        "print_time": verbose,
+        "ipopt.sb": "yes",
+    }
+    solver = ca.nlpsol("criterion_two_trajectory", "ipopt", nlp, opts)
+    lower = np.asarray(arm.lower_limits, dtype=float)[:4]
+    upper = np.asarray(arm.upper_limits, dtype=float)[:4]
+    x0 = greedy.q[1:, :4].reshape(-1)
+    sol = solver(x0=x0, lbx=np.tile(lower, n_var), ubx=np.tile(upper, n_var), lbg=0.0, ubg=0.0)
+    stats = solver.stats()
+    status = str(stats.get("return_status", "unknown"))
+    if not stats.get("success", False) and status not in (
+        "Maximum_Iterations_Exceeded",
+        "Solved_To_Acceptable_Level",
+        "Search_Direction_Becomes_Too_Small",
+    ):
+        raise ArmPostureError(f"IPOPT failed on the trajectory optimum: {status}.")
+    q4 = np.vstack([greedy.q[0, :4], np.asarray(sol["x"]).reshape(n_var, 4)])
+    q = dyn.full(q4)
+    wrist_err = max(
+        float(np.linalg.norm(np.asarray(sym.frame_position(qk)).ravel() - target[k]))
+        for k, qk in enumerate(q)
+    )
+    work, _ = path_costs(t, q4, greedy.qd[0], greedy.torque[0], dyn)
+    greedy_work, _ = path_costs(t, greedy.q[:, :4], greedy.qd[0], greedy.torque[0], dyn)
+    swivel = np.asarray(arm.swivel(q), dtype=float)
+    return TrajectoryOptimum(greedy, swivel, q, work, greedy_work, status,
+                             int(stats.get("iter_count", -1)), wrist_err)
