@@ -132,7 +132,9 @@ def planarity_from_moments(velocity_moments: np.ndarray, normal: np.ndarray) -> 
         normal: unit normal ``b``, shape ``(..., 3)``.
 
     Returns:
-        ``sqrt(b^T M b / (trace M - b^T M b))``, shape ``(...)``.
+        ``sqrt(b^T M b / (trace M - b^T M b))``, shape ``(...)``. The quadratic form
+        carries rounding of order ``1e-16``, so a planar figure gives ``epsilon`` of
+        order ``1e-8`` here; :func:`plane_of_motion` projects each velocity instead.
     """
     out = np.einsum("...i,...ij,...j->...", normal, velocity_moments, normal)
     total = np.trace(velocity_moments, axis1=-2, axis2=-1)
@@ -243,8 +245,9 @@ def plane_of_motion(
     rot = primed_from_st(chi, psi)
     _, coef, _ = fundamental_coefficients(closed.time, p, closed.omega)
     sigma = slant_from_fundamentals(coef, rot)
-    moments = np.einsum("t,ti,tj->ij", weights, vel, vel)
-    eps = planarity_from_moments(moments, b)
+    out_of_plane = vel @ b  # v_x' of eq 15, projected directly (exact 0 when planar)
+    eps = np.sqrt((weights @ out_of_plane**2)
+                  / (weights @ (np.sum(vel**2, axis=1) - out_of_plane**2)))
     primed = rot @ coef
     return PlaneOfMotion(
         azimuth=float(chi),

@@ -286,11 +286,12 @@ def plot_fig9(result: SimulationResult, path: Path) -> Path:
     fig, axes = plt.subplots(1, 2, figsize=(10, 4.3), sharey=True)
     for ax, d2 in zip(axes, (180.0, 120.0), strict=True):
         m = fig9_maps(result, d2)
-        ph = m["phases_deg"]
-        cs = ax.contourf(ph, ph, m["mean_abs_azimuth_deg"].T, levels=np.arange(0, 91, 10),
-                         cmap="viridis")
-        ax.contour(ph, ph, m["mean_abs_azimuth_deg"].T, levels=[20, 45, 70], colors="w",
-                   linewidths=0.8)
+        ph = np.append(m["phases_deg"], 360.0)  # periodic: repeat the first lag at 360
+        z = m["mean_abs_azimuth_deg"]
+        z = np.vstack([z, z[:1]])
+        z = np.hstack([z, z[:, :1]]).T
+        cs = ax.contourf(ph, ph, z, levels=np.arange(0, 91, 10), cmap="viridis")
+        ax.contour(ph, ph, z, levels=[20, 45, 70], colors="w", linewidths=0.8)
         ax.plot([0, 360], [0, 360], "w--", lw=0.8)
         ax.set_xlabel("lag of eta behind theta, delta1 [deg]")
         ax.set_title(f"beta lags theta by {d2:.0f} deg")
