@@ -114,12 +114,7 @@ class RecordingAnalysis:
             "rate_hz": self.rate,
             "base_frame": self.centres.info.get("base_frame", ""),
             "shoulder": self.centres.info.get("shoulder", ""),
-            "measured_swivel_deg": {
-                "mean": _r(np.degrees(np.nanmean(meas))),
-                "sd": _r(np.degrees(np.nanstd(meas))),
-                "min": _r(np.degrees(np.nanmin(meas))),
-                "max": _r(np.degrees(np.nanmax(meas))),
-            } if ok.any() else {},
+            "measured_swivel_deg": _circular_stats(meas[ok]) if ok.any() else {},
             "segments_mm": {
                 k: {"mean": _r(1e3 * s.mean), "sd": _r(1e3 * s.sd), "min": _r(1e3 * s.minimum),
                     "max": _r(1e3 * s.maximum), "cv_percent": _r(s.cv_percent)}
@@ -147,9 +142,9 @@ class RecordingAnalysis:
                          f"({seg['min']:.0f}-{seg['max']:.0f}, CV {seg['cv_percent']:.1f} %)")
         if s["measured_swivel_deg"]:
             m = s["measured_swivel_deg"]
-            lines.append(f"  measured swivel: mean {m['mean']:.1f}, SD {m['sd']:.1f}, range "
-                         f"{m['min']:.1f} to {m['max']:.1f} deg over {s['frames_with_swivel']} "
-                         "frames")
+            lines.append(f"  measured swivel: circular mean {m['mean']:.1f}, SD {m['sd']:.1f}, "
+                         f"range {m['min']:.1f} to {m['max']:.1f} deg (unwrapped about the "
+                         f"mean) over {s['frames_with_swivel']} frames")
         for k, e in self.errors.items():
             lines.append(f"  {k}: RMS error {e['rms_deg']:.1f} deg, mean error "
                          f"{e['mean_deg']:+.1f} deg, p_TJ {e['p_TJ']:.2f} ({e['frames']} frames)")
@@ -215,6 +210,19 @@ class RecordingAnalysis:
         fig.savefig(bio, format="png", dpi=100)
         plt.close(fig)
         atomic_write_bytes(path, bio.getvalue())
+
+
+def _circular_stats(phi: np.ndarray) -> dict[str, float]:
+    """Circular mean, SD of the deviations and the deviation range [deg].
+
+    Swivel angles near +-180 deg (an elbow above the shoulder-wrist axis) make the
+    linear mean meaningless; deviations are taken about the circular mean.
+    """
+    mean = float(np.arctan2(np.sin(phi).mean(), np.cos(phi).mean()))
+    dev = _wrap(phi - mean)
+    return {"mean": _r(math.degrees(mean)), "sd": _r(math.degrees(float(np.std(dev)))),
+            "min": _r(math.degrees(mean + float(dev.min()))),
+            "max": _r(math.degrees(mean + float(dev.max())))}
 
 
 def _r(x: float, nd: int = 3) -> float:

@@ -2,8 +2,11 @@
 
 A :class:`ArmMarkerMap` says, for one marker set, how each centre is obtained:
 
-* :class:`Marker` - one marker as the centre (for example a lateral epicondyle
-  marker when the medial one is absent: a documented lateral bias);
+* :class:`Marker` - one marker as the centre;
+* :class:`EpicondyleOffset` - the elbow centre from a lateral epicondyle marker
+  moved medially by half the elbow width along the flexion axis (when the medial
+  epicondyle is not marked: the lateral marker alone biases the swivel angle by
+  about -22 deg on the box-lifting trial);
 * :class:`Midpoint` - the mean of several markers (the epicondyles for the elbow,
   the styloids for the wrist, a cluster centroid);
 * :class:`AcromionOffset` - the shoulder centre below an acromion marker by a
@@ -35,6 +38,7 @@ __all__ = [
     "Marker",
     "Midpoint",
     "AcromionOffset",
+    "EpicondyleOffset",
     "FunctionalSphere",
     "ThoraxMarkers",
     "ArmMarkerMap",
@@ -66,6 +70,34 @@ class Midpoint:
     def markers(self) -> tuple[str, ...]:
         """Names of the markers this rule reads."""
         return tuple(self.names)
+
+
+@dataclass(frozen=True)
+class EpicondyleOffset:
+    """Elbow centre from a lateral epicondyle marker moved medially along the flexion axis.
+
+    With no medial epicondyle marker, the elbow centre is taken ``half_width`` from
+    the lateral epicondyle along the elbow flexion axis, estimated as the normal of
+    the plane shoulder-elbow-wrist (a fixed point: the corrected elbow and the
+    plane it defines are iterated until the offset is normal to that plane). The
+    normal is oriented laterally with the arm's side (for the right arm
+    ``(E - S) x (W - E)`` points laterally when the elbow is flexed).
+
+    Attributes:
+        lateral: the lateral epicondyle marker.
+        half_width: half the epicondylar width [m] (0.035 m by default: the two
+            epicondyle markers of the box-lifting trial are 69 +- 3 mm apart). On that
+            trial this rule moves the swivel angle by +3.9 deg (SD 5.5) against the
+            epicondyle midpoint, the lateral marker alone by -21.8 deg (SD 11.5)
+            (``experiments/mocap_marker_choices.py``).
+    """
+
+    lateral: str
+    half_width: float = 0.035
+
+    def markers(self) -> tuple[str, ...]:
+        """Names of the markers this rule reads."""
+        return (self.lateral,)
 
 
 @dataclass(frozen=True)
@@ -119,7 +151,7 @@ class ThoraxMarkers:
         return (self.ij, self.c7, self.px, self.t8)
 
 
-PointRule = Marker | Midpoint | AcromionOffset | FunctionalSphere
+PointRule = Marker | Midpoint | EpicondyleOffset | AcromionOffset | FunctionalSphere
 
 
 @dataclass(frozen=True)
@@ -140,7 +172,7 @@ class ArmMarkerMap:
     name: str
     side: str
     shoulder: PointRule
-    elbow: PointRule
+    elbow: Marker | Midpoint | EpicondyleOffset
     wrist: PointRule
     thorax: ThoraxMarkers | None = None
     lab_axes: str = "x right, y forward, z up"
@@ -176,15 +208,15 @@ PRESETS: dict[str, ArmMarkerMap] = {
             ("ArmR1", "ArmR2", "ArmR3", "LateralEpicondyleR"),
             ("ScapulaR1", "ScapulaR2", "ScapulaR3"),
         ),
-        elbow=Marker("LateralEpicondyleR"),
+        elbow=EpicondyleOffset("LateralEpicondyleR", 0.035),
         wrist=Midpoint(("GloveR1", "GloveR2", "GloveR3")),
         thorax=None,
         lab_axes="x forward, y up, z right",
         head=Midpoint(("Head1", "Head2", "Head3")),
         notes=(
             "No medial epicondyle or styloid markers: the elbow is the lateral epicondyle "
-            "marker (biased laterally, the swivel angle with it) and the wrist is the "
-            "centroid of the glove cluster on the back of the hand. The sternum marker is "
+            "moved 35 mm medially along the flexion axis (EpicondyleOffset) and the wrist "
+            "is the centroid of the glove cluster on the back of the hand. The sternum marker is "
             "missing in 97% of frames, so the lab axes are used instead of a thorax frame."
         ),
     ),
@@ -192,12 +224,12 @@ PRESETS: dict[str, ArmMarkerMap] = {
         name="kineticstoolkit_tennis_serve",
         side="right",
         shoulder=AcromionOffset("RSHO", 0.17),
-        elbow=Marker("RELB"),
+        elbow=EpicondyleOffset("RELB", 0.035),
         wrist=Midpoint(("RWRA", "RWRB")),
         thorax=ThoraxMarkers(ij="CLAV", c7="C7", px="STRN", t8="T10"),
         lab_axes="x right, y forward, z up",
         head=Midpoint(("LFHD", "RFHD", "LBHD", "RBHD")),
-        notes="Plug-in-Gait: RELB is on the lateral epicondyle (no elbow-width offset applied).",
+        notes="Plug-in-Gait: RELB is on the lateral epicondyle, moved 35 mm medially.",
     ),
 }
 
@@ -340,11 +372,16 @@ def joint_centres(recording: Recording, mapping: ArmMarkerMap | str) -> JointCen
         rot = np.broadcast_to(base_from_lab_matrix(mapping.lab_axes), (n_frames, 3, 3)).copy()
         info["base_frame"] = f"declared lab axes {mapping.lab_axes!r}"
 
-    for part in ("elbow", "wrist"):
-        if not isinstance(getattr(mapping, part), Marker | Midpoint):
-            raise InputError(f"the {part} rule must be Marker or Midpoint")
-    elbow = _point(recording, mapping.elbow)
+    if not isinstance(mapping.wrist, Marker | Midpoint):
+        raise InputError("the wrist rule must be Marker or Midpoint")
     wrist = _point(recording, mapping.wrist)
+    if isinstance(mapping.elbow, EpicondyleOffset):
+        lateral = np.array(recording.markers[mapping.elbow.lateral])
+        elbow = lateral  # provisional, for the shoulder rule
+    elif isinstance(mapping.elbow, Marker | Midpoint):
+        elbow = _point(recording, mapping.elbow)
+    else:
+        raise InputError("the elbow rule must be Marker, Midpoint or EpicondyleOffset")
 
     rule = mapping.shoulder
     if isinstance(rule, Marker | Midpoint):
@@ -374,5 +411,19 @@ def joint_centres(recording: Recording, mapping: ArmMarkerMap | str) -> JointCen
     else:  # pragma: no cover - exhaustive
         raise InputError(f"unknown shoulder rule {rule!r}")
 
+    if isinstance(mapping.elbow, EpicondyleOffset):
+        sign = 1.0 if mapping.side == "right" else -1.0
+        elbow = lateral.copy()
+        for _ in range(20):
+            normal = sign * np.cross(elbow - shoulder, wrist - elbow)
+            with np.errstate(invalid="ignore", divide="ignore"):
+                normal /= np.linalg.norm(normal, axis=-1, keepdims=True)
+            new = lateral - mapping.elbow.half_width * normal
+            done = np.nanmax(np.abs(new - elbow)) < 1e-9 if np.isfinite(new).any() else True
+            elbow = new
+            if done:
+                break
+        info["elbow"] = (f"{mapping.elbow.lateral} moved {1e3 * mapping.elbow.half_width:.0f} mm "
+                         "medially along the normal of the shoulder-elbow-wrist plane")
     head = _point(recording, mapping.head) if mapping.head is not None else None
     return JointCentres(shoulder, elbow, wrist, rot, head, info)

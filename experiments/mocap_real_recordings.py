@@ -1,0 +1,45 @@
+"""Swivel angle, segment lengths, Criterion I and II and consistency on the real recordings.
+
+Reads the box-lifting (pyomeca), wheelchair-propulsion and tennis-serve
+(kineticstoolkit) trials with :func:`armposture.datasets.fetch` (set
+``ARMPOSTURE_DATA`` to a folder laid out as ``../shared/data``, or let it download),
+and runs :func:`armposture.mocap.analysis.analyse_recording` on each.
+
+    python experiments/mocap_real_recordings.py -o out/mocap [--quick] [--no-criterion-two]
+"""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+SAMPLES = ("box_lifting", "wheelchair_propulsion", "tennis_serve")
+
+
+def main(argv: list[str] | None = None) -> dict:
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("-o", "--out", default="out/mocap")
+    parser.add_argument("--quick", action="store_true", help="first 200 frames, no Criterion II")
+    parser.add_argument("--no-criterion-two", action="store_true")
+    parser.add_argument("--samples", nargs="*", default=list(SAMPLES))
+    args = parser.parse_args(argv)
+
+    from armposture import datasets
+    from armposture.mocap import read_c3d
+    from armposture.mocap.analysis import analyse_recording
+
+    results = {}
+    for name in args.samples:
+        rec = read_c3d(datasets.fetch(name))
+        res = analyse_recording(rec, datasets.SAMPLES[name].marker_map,
+                                criterion_two=not (args.quick or args.no_criterion_two),
+                                max_frames=200 if args.quick else None)
+        res.write(Path(args.out) / name)
+        print(res.text())
+        print()
+        results[name] = res.summary()
+    return results
+
+
+if __name__ == "__main__":
+    main()
