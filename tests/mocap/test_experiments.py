@@ -1,0 +1,28 @@
+import importlib.util
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def _load(name):
+    spec = importlib.util.spec_from_file_location(name, ROOT / "experiments" / f"{name}.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def test_mocap_real_recordings_runs_small(shared_data, monkeypatch, tmp_path):
+    monkeypatch.setenv("ARMPOSTURE_DATA", str(shared_data))
+    out = _load("mocap_real_recordings").main(["-o", str(tmp_path), "--quick"])
+    assert set(out) == {"box_lifting", "wheelchair_propulsion", "tennis_serve"}
+    assert out["box_lifting"]["frames"] == 200
+    assert (tmp_path / "wheelchair_propulsion" / "summary.json").is_file()
+
+
+def test_mocap_marker_choices(shared_data, monkeypatch):
+    monkeypatch.setenv("ARMPOSTURE_DATA", str(shared_data))
+    out = _load("mocap_marker_choices").main([])
+    lateral = out["elbow = lateral epicondyle only"]["mean_deg"]
+    corrected = out["elbow = lateral epicondyle moved 35 mm medially (EpicondyleOffset)"]
+    # the medial correction removes most of the lateral-marker bias
+    assert abs(corrected["mean_deg"]) < 0.5 * abs(lateral)
