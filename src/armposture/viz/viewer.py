@@ -51,7 +51,10 @@ _ROOT = "armposture"
 
 #: Default camera position in the base frame [m]: in front of the subject (+y),
 #: to the right (+x) and a little above the shoulder, looking at the upper arm.
-DEFAULT_CAMERA: tuple[float, float, float] = (0.6, 0.95, 0.2)
+DEFAULT_CAMERA: tuple[float, float, float] = (0.5, 0.8, 0.1)
+
+#: Display scale of the manipulability ellipsoid: semi-axes ``scale * sigma`` [rad].
+ELLIPSOID_SCALE = 0.15
 
 
 @dataclass(frozen=True)
@@ -329,13 +332,18 @@ class ArmViewer:
                 g.Mesh(_PlaneGeometry(0.16, 0.16), _text_material(st.label, st.colour))
             )
         # The label plane stands in the x-z plane (facing the viewer in front, -y).
-        label.set_transform(_homogeneous(_FACING_FRONT, tip + np.array([0.0, 0.0, -0.08])))
+        label.set_transform(_homogeneous(_FACING_FRONT, tip + self._label_offset(name)))
         if elbow_circle:
             self.show_elbow_circle(name)
         if swivel:
             self.show_swivel(name)
         if manipulability:
             self.show_manipulability(name)
+
+    def _label_offset(self, name: str) -> np.ndarray:
+        """Where a posture's label sits below its hand: staggered so labels do not overlap."""
+        index = list(self._postures).index(name) if name in self._postures else 0
+        return np.array([0.0, 0.0, -0.06 - 0.045 * index])
 
     def _tip_position(self, q: np.ndarray) -> np.ndarray:
         if self._frames:
@@ -451,7 +459,8 @@ class ArmViewer:
         node.set_transform(_circle_transform(centre, u, v, n, radius))
         return phi
 
-    def show_manipulability(self, name: str, *, scale: float = 0.25, frame: str | None = None):
+    def show_manipulability(self, name: str, *, scale: float = ELLIPSOID_SCALE,
+                            frame: str | None = None):
         """Draw the manipulability ellipsoid of the wrist's position Jacobian.
 
         The ellipsoid ``{J qdot : |qdot| <= 1}`` of the frame's linear velocity, from
@@ -570,7 +579,7 @@ class ArmViewer:
                         frame[self.model.names[j]].set_transform(placement)
                 with anim.at_frame(self._root["postures"][name], i) as frame:
                     frame["label"].set_transform(_homogeneous(
-                        _FACING_FRONT, self._tip_position(traj[i]) + np.array([0, 0, -0.08])))
+                        _FACING_FRONT, self._tip_position(traj[i]) + self._label_offset(name)))
                 ann = self._root["annotations"][name]
                 if elbow_circle and len(self._frames) >= 3:
                     centre, u, v, n, radius, _ = self._circle_geometry(traj[i])
@@ -580,9 +589,8 @@ class ArmViewer:
                 if manipulability:
                     u_axes, sigma, centre = self.manipulability(traj[i])
                     with anim.at_frame(ann, i) as frame:
-                        _animate_transform(frame["manipulability"],
-                                           _homogeneous(u_axes @ np.diag(0.25 * sigma + 1e-6),
-                                                        centre))
+                        shape = u_axes @ np.diag(ELLIPSOID_SCALE * sigma + 1e-6)
+                        _animate_transform(frame["manipulability"], _homogeneous(shape, centre))
         self._vis.set_animation(anim, play=play, repetitions=int(repetitions))
 
     # ------------------------------------------------------------------ output
