@@ -1,4 +1,11 @@
-"""``armposture wrist``: not implemented yet (placeholder registered by the CLI skeleton)."""
+"""``armposture wrist``: the wrist-pointing study (Donders surfaces, InMotion3 force control).
+
+Runs the clock-game protocol hand-held and on the simulated robot, the
+identification of the PS axis, the force-control study (perceived inertia,
+Table I) and the real recordings, and writes CSV/JSON tables and PNG figures to
+``-o DIR``. The work is imported inside :func:`run` so that ``armposture --help``
+stays fast.
+"""
 
 from __future__ import annotations
 
@@ -7,11 +14,63 @@ import argparse
 
 def add_parser(subparsers: argparse._SubParsersAction) -> None:
     """Register the ``wrist`` subcommand."""
-    p = subparsers.add_parser("wrist", help="(not implemented yet)")
+    p = subparsers.add_parser(
+        "wrist",
+        help="wrist pointing: Donders surfaces, InMotion3 identification and force control",
+        description=__doc__,
+    )
+    p.add_argument("-o", "--out", required=True, help="output folder for tables and figures")
+    p.add_argument("--quick", action="store_true", help="small settings (a few seconds)")
+    p.add_argument("--seed", type=int, default=0, help="seed of every random generator")
+    p.add_argument(
+        "--data",
+        default=None,
+        help="folder of the real recordings (default: $ARMPOSTURE_DATA or ../shared/data)",
+    )
+    p.add_argument("--no-figures", action="store_true", help="tables only")
     p.set_defaults(func=run)
 
 
 def run(args: argparse.Namespace) -> int:
-    """Placeholder: report that the subcommand is not implemented."""
-    print("armposture wrist: not implemented yet")
-    return 1
+    """Run the study and print its main numbers."""
+    from pathlib import Path
+
+    from ..wrist.study import run_study
+
+    res = run_study(
+        Path(args.out), quick=args.quick, seed=args.seed,
+        data_dir=Path(args.data) if args.data else None, figures=not args.no_figures,
+        progress=lambda m: print(m, flush=True),
+    )
+    cg, idr = res["clock_game"], res["identification"]
+    print(f"Fick C5 = {res['fick_C5']:+.12f}, Helmholtz C5 = {res['helmholtz_C5']:+.12f}, "
+          f"thickness {max(res['fick_thickness'], res['helmholtz_thickness']):.1e}")
+    print(f"clock game mean C5: hand-held {cg['hand-held']['C5_mean']:+.3f}, motors off "
+          f"{cg['MO']['C5_mean']:+.3f}, GC {cg['GC']['C5_mean']:+.3f}, "
+          f"FC3 {cg['FC3']['C5_mean']:+.3f}")
+    print(f"identified g_PS {idr['g_PS']:.4f} N m ({idr['g_PS_error_pct']:+.1f} %), "
+          f"b_PS {idr['b_PS']:.4f} N m s/rad ({idr['b_PS_error_pct']:+.1f} %; raw "
+          f"{idr['b_PS_raw']:.4f}), B_PS {idr['B_PS']:.5f} kg m^2 ({idr['B_PS_error_pct']:+.1f} %)")
+    for c, p in res["perceived_inertia"].items():
+        print(f"perceived inertia {c} (K_P {p['K_P']:.0f}): {p['simulated']:.5f} kg m^2, eq 3 "
+              f"{p['theory']:.5f} ({p['deviation_pct']:+.1f} %), "
+              f"vs B_PS {p['reduction_pct']:+.0f} %")
+    print("Table I        peak PS  peak 3DOF  mean PS  mean 3DOF  [N m]")
+    for c, r in res["table_I"].items():
+        keys = ("peak_ps", "peak_3dof", "mean_ps", "mean_3dof")
+        print(f"  {c:4s}  " + "  ".join(f"{r[k][0]:.3f}+-{r[k][1]:.3f}" for k in keys))
+    real = res.get("real_data")
+    if real and "racing" in real:
+        rc = real["racing"]
+        print(f"racing hand-in-forearm: thickness {rc['thickness']:.4f} (x along the forearm), "
+              f"{rc['thickness_least_spread_x']:.4f} (x along the least-spread axis); "
+              f"{rc['n_missing']} frames with a missing marker left out")
+    if real and "drill" in real:
+        wr = [e for e in real["drill"] if e["joint"] == "Wrist" and "thickness" in e]
+        print(f"drill wrist: thickness {min(e['thickness'] for e in wr):.4f}-"
+              f"{max(e['thickness'] for e in wr):.4f} over {len(wr)} subjects; "
+              f"{real['drill_missing']} of {real['drill_rows']} rows are NaN "
+              "(reported, not used)")
+    n_fig = len(res.get("figures", []))
+    print(f"wrote {len(res['files'])} tables and {n_fig} figures to {args.out}")
+    return 0

@@ -130,7 +130,7 @@ class ClockGame:
 
 
 def movement_profile(game: ClockGame | None = None) -> tuple[np.ndarray, float]:
-    """The unit out-and-back profile and its sampling rate, for :func:`robot_torsional_stiffness`."""
+    """The unit out-and-back profile ``s(t)`` and its sampling rate [Hz]."""
     game = game or ClockGame()
     return game.out_and_back(), game.rate
 

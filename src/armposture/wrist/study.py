@@ -1,0 +1,521 @@
+"""The wrist study: every result of issue 6 in one run, with figures, tables and the report section.
+
+:func:`run_study` runs, in order: the gimbal identities (eq 7 and C5 = -+1/2),
+the clock game hand-held and on the robot with the motors off (Figs 3, 5, 6 of
+paper 000), the identification of the PS axis (paper 001 section III), the
+perceived inertia under force control (section IV-A, eq 3), the torques of
+Table I, the Donders surfaces of the subjects under MO, GC and FC1-FC4 (closing
+the loop between the two papers) and the real recordings. It writes CSV/JSON
+tables and PNG figures atomically and returns every number.
+:func:`report_section` wraps it for ``armposture reproduce``.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+from pathlib import Path
+
+import numpy as np
+
+from ..io_utils import atomic_write_bytes, atomic_write_text
+from ..report import Comparison, Progress, Section
+from .clock_game import PAPER_LIKE_SUBJECTS, ClockGame, robot_torsional_stiffness, simulate_trials
+from .donders import donders_surface, fit_donders
+from .force_control import (
+    TABLE_I_CONDITIONS,
+    perceived_dynamics,
+    perceived_inertia_theory,
+)
+from .gimbals import fick_matrix, helmholtz_matrix
+from .identification import (
+    filtered_derivatives,
+    fit_inertia_friction,
+    identify_ps_axis,
+    simulate_backdriven_test,
+)
+from .inmotion3 import PAPER_PS_AXIS
+from .recordings import hand_in_forearm_rotvecs, read_quaternion_csv
+from .rotations import rotvec_from_matrix, rotvec_from_quat_wxyz
+from .torque_tables import PAPER_TABLE_I, torque_table
+
+__all__ = ["run_study", "report_section", "real_data_results", "default_data_dir"]
+
+COEFS = ("C1", "C2", "C3", "C4", "C5", "C6")
+
+
+def default_data_dir() -> Path | None:
+    """``$ARMPOSTURE_DATA`` or ``<repo>/../shared/data`` if it exists, else None."""
+    import os
+
+    env = os.environ.get("ARMPOSTURE_DATA")
+    path = Path(env) if env else Path(__file__).resolve().parents[4] / "shared" / "data"
+    return path if path.is_dir() else None
+
+
+def _csv_text(header, rows) -> str:
+    buf = io.StringIO()
+    w = csv.writer(buf, lineterminator="\n")
+    w.writerow(header)
+    for r in rows:
+        w.writerow([f"{x:.6g}" if isinstance(x, float) else x for x in r])
+    return buf.getvalue()
+
+
+def _note(progress: Progress | None, msg: str) -> None:
+    if progress is not None:
+        progress(msg)
+
+
+def real_data_results(data_dir: Path) -> dict:
+    """Donders fits of the real recordings (racing propulsion, drill postures).
+
+    Args:
+        data_dir: the folder of the shared recordings.
+
+    Returns:
+        ``{"racing": {...}, "drill": [ {...}, ... ], "drill_rows": int,
+        "drill_missing": int}``; entries absent when their file is.
+    """
+    out: dict = {}
+    racing = data_dir / "kineticstoolkit" / "kinematics_racing_propulsion.c3d"
+    if racing.is_file():
+        h = hand_in_forearm_rotvecs(racing, "R")
+        fit = fit_donders(h.rotvec)
+        fit_deg = fit_donders(h.rotvec, degrees=True)
+        ang = np.degrees(2 * np.arctan(np.linalg.norm(h.rotvec, axis=1)))
+        # Variant: x along the direction of least spread of the rotation vectors (the
+        # normal of their best plane, how the oculomotor literature finds the primary
+        # direction); rotation vectors change frame as vectors (r' = Q r).
+        _, _, vt = np.linalg.svd(h.rotvec - h.rotvec.mean(0), full_matrices=False)
+        Q = vt[::-1]
+        Q = Q * np.sign(np.linalg.det(Q))
+        fit_pca = fit_donders(h.rotvec @ Q.T)
+        out["racing"] = {
+            "coefficients_least_spread_x": fit_pca.coefficients.tolist(),
+            "thickness_least_spread_x": float(fit_pca.thickness),
+            "least_spread_axis_in_forearm": Q[0].tolist(),
+            "rotation_sd_deg_xyz": np.degrees(
+                np.std(2 * np.arctan(np.linalg.norm(h.rotvec, axis=1, keepdims=True))
+                       * h.rotvec / np.maximum(np.linalg.norm(h.rotvec, axis=1,
+                                                              keepdims=True), 1e-300), axis=0)
+            ).tolist(),
+            "n_frames": h.n_frames,
+            "n_missing": h.n_missing,
+            "max_angle_deg": float(ang.max()),
+            "coefficients": fit.coefficients.tolist(),
+            "thickness": float(fit.thickness),
+            "coefficients_deg_form": fit_deg.coefficients.tolist(),
+            "thickness_deg_form": float(fit_deg.thickness),
+        }
+    drill = data_dir / "rotations" / "drill.csv"
+    if drill.is_file():
+        tab = read_quaternion_csv(drill)
+        out["drill_rows"] = tab.n_rows
+        out["drill_missing"] = len(tab.missing_rows)
+        res = []
+        for joint in ("Wrist", "Elbow", "Shoulder"):
+            for subj in sorted(set(tab.keys["Subject"]), key=int):
+                sel = (tab.keys["Subject"] == subj) & (tab.keys["Joint"] == joint)
+                entry = {"joint": joint, "subject": int(subj), "n": int(sel.sum())}
+                try:
+                    r = rotvec_from_quat_wxyz(tab.quat_wxyz[sel])
+                    fit = fit_donders(r)
+                    entry.update(
+                        coefficients=fit.coefficients.tolist(),
+                        thickness=float(fit.thickness),
+                        thickness_deg_form=float(fit_donders(r, degrees=True).thickness),
+                        max_angle_deg=float(
+                            np.degrees(2 * np.arctan(np.linalg.norm(r, axis=1))).max()
+                        ),
+                    )
+                except Exception as exc:  # reported per fit, never hidden
+                    entry["error"] = f"{type(exc).__name__}: {exc}"
+                res.append(entry)
+        out["drill"] = res
+    return out
+
+
+def run_study(
+    out_dir, *, quick: bool = False, seed: int = 0, progress: Progress | None = None,
+    data_dir: Path | None = None, figures: bool = True,
+) -> dict:
+    """Run the whole wrist study and write its tables and figures in ``out_dir``.
+
+    Args:
+        out_dir: output folder (created).
+        quick: small settings (a few seconds).
+        seed: seed of every random generator of the study.
+        progress: callback for progress messages.
+        data_dir: folder of the real recordings (default :func:`default_data_dir`;
+            the real-data part is skipped, and said so, when absent).
+        figures: write the PNG figures.
+
+    Returns:
+        A dictionary of every number of the study (also written as
+        ``wrist_results.json``).
+    """
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    res: dict = {"quick": quick, "seed": seed}
+    files: dict[str, str] = {}
+
+    # 1. Gimbals.
+    _note(progress, "wrist: gimbal identities")
+    rng = np.random.default_rng(seed)
+    v, h = rng.uniform(-0.6, 0.6, (2, 2000))
+    for name, M in (("fick", fick_matrix), ("helmholtz", helmholtz_matrix)):
+        fit = fit_donders(rotvec_from_matrix(M(v, h)))
+        res[f"{name}_C5"] = float(fit.coefficients[4])
+        res[f"{name}_max_other"] = float(np.abs(np.delete(fit.coefficients, 4)).max())
+        res[f"{name}_thickness"] = float(fit.thickness)
+
+    # 2. Clock game, hand-held and robot with motors off.
+    _note(progress, "wrist: clock game, hand-held and robot (motors off)")
+    conds = {"hand-held": None, **{c.name: c for c in TABLE_I_CONDITIONS}}
+    k_r = {
+        name: robot_torsional_stiffness(None if c is None else perceived_dynamics(c))
+        for name, c in conds.items()
+    }
+    res["robot_stiffness"] = k_r
+    clock_rows, sessions = [], {}
+    for si, subj in enumerate(PAPER_LIKE_SUBJECTS):
+        for name in conds:
+            game = ClockGame(rate=100.0 if name == "hand-held" else 200.0)
+            sub_rng = np.random.default_rng([seed, si, list(conds).index(name)])
+            sim = simulate_trials(subj, sub_rng, robot_stiffness=k_r[name], game=game)
+            fit = fit_donders(sim["rotvec"])
+            fit_deg = fit_donders(sim["rotvec"], degrees=True)
+            sessions[(subj.name, name)] = (sim, fit)
+            for t in range(fit.coefficients.shape[0]):
+                clock_rows.append(
+                    [subj.name, name, t + 1, *map(float, fit.coefficients[t]),
+                     float(fit.thickness[t]), float(np.degrees(fit.thickness[t])),
+                     float(fit_deg.thickness[t])]
+                )
+    files["wrist_donders_clock_game.csv"] = _csv_text(
+        ["subject", "condition", "trial", *COEFS, "thickness", "thickness_deg_paper",
+         "thickness_deg_footnote1"], clock_rows,
+    )
+    summary = {}
+    for name in conds:
+        C = np.array([r[3:9] for r in clock_rows if r[1] == name])
+        th = np.array([r[10] for r in clock_rows if r[1] == name])
+        summary[name] = {
+            "C4_mean": float(C[:, 3].mean()), "C5_mean": float(C[:, 4].mean()),
+            "C5_min": float(C[:, 4].min()), "C5_max": float(C[:, 4].max()),
+            "C6_mean": float(C[:, 5].mean()),
+            "C5_between_subject_sd": float(
+                np.std([C[i * 4:(i + 1) * 4, 4].mean() for i in range(len(PAPER_LIKE_SUBJECTS))])
+            ),
+            "thickness_deg_mean": float(th.mean()),
+        }
+    res["clock_game"] = summary
+
+    # 3. Identification.
+    _note(progress, "wrist: identification of the PS axis")
+    ident = identify_ps_axis(
+        np.random.default_rng([seed, 100]), n_trials=2 if quick else 5,
+        duration=5.0 if quick else 10.0,
+    )
+    truth = PAPER_PS_AXIS
+    res["identification"] = {
+        "g_PS": ident.gravity, "b_PS": ident.damping, "b_PS_raw": ident.damping_raw,
+        "B_PS": ident.inertia, "tau_0": ident.offset,
+        "g_PS_error_pct": 100 * (ident.gravity / truth.gravity - 1),
+        "b_PS_error_pct": 100 * (ident.damping / truth.damping - 1),
+        "b_PS_raw_error_pct": 100 * (ident.damping_raw / truth.damping - 1),
+        "B_PS_error_pct": 100 * (ident.inertia / truth.inertia - 1),
+        "gravity_r2_mean": float(np.mean([f.r2 for f in ident.gravity_fits])),
+        "gc_r2_mean": float(np.mean([f.r2 for f in ident.gc_fits])),
+    }
+    idr = res["identification"]
+    files["wrist_identification.csv"] = _csv_text(
+        ["parameter", "true", "identified", "error_pct", "paper"],
+        [["g_PS [N m]", truth.gravity, ident.gravity, idr["g_PS_error_pct"], "2.254 +- 0.009"],
+         ["b_PS [N m s/rad] (latency-corrected)", truth.damping, ident.damping,
+          idr["b_PS_error_pct"], "0.055 +- 0.005"],
+         ["b_PS [N m s/rad] (raw eq 7)", truth.damping, ident.damping_raw,
+          idr["b_PS_raw_error_pct"], "0.055 +- 0.005"],
+         ["B_PS [kg m^2]", truth.inertia, ident.inertia, idr["B_PS_error_pct"],
+          "0.012 +- 0.001"]],
+    )
+
+    # 4. Perceived inertia under force control.
+    _note(progress, "wrist: perceived inertia under force control")
+    pi_rows = []
+    for cond in TABLE_I_CONDITIONS[2:]:
+        fits = []
+        for k in range(1 if quick else 5):
+            sim = simulate_backdriven_test(
+                np.random.default_rng([seed, 200, k]), cond, estimates=ident.parameters,
+                duration=5.0 if quick else 10.0,
+            )
+            _, qd, qdd, tau = filtered_derivatives(sim.q_measured, sim.tau_sensed, 200.0)
+            fits.append(fit_inertia_friction(tau[200:-200], qd[200:-200], qdd[200:-200]))
+        B = float(np.mean([f.inertia for f in fits]))
+        theory = perceived_inertia_theory(cond.force_gain, truth.inertia, ident.inertia)
+        pi_rows.append([cond.name, cond.force_gain, theory, B, 100 * (B / theory - 1),
+                        float(np.mean([f.damping for f in fits])),
+                        100 * (B / truth.inertia - 1)])
+    res["perceived_inertia"] = {
+        r[0]: {"K_P": r[1], "theory": r[2], "simulated": r[3], "deviation_pct": r[4],
+               "damping": r[5], "reduction_pct": r[6]} for r in pi_rows
+    }
+    files["wrist_perceived_inertia.csv"] = _csv_text(
+        ["condition", "K_P", "theory_eq3", "simulated", "deviation_pct", "perceived_damping",
+         "change_vs_B_PS_pct"], pi_rows,
+    )
+
+    # 5. Table I.
+    _note(progress, "wrist: Table I (MO, GC, FC1-FC4)")
+    rows = torque_table(np.random.default_rng([seed, 300]), n_pairs=1 if quick else 3)
+    t_rows = []
+    for r in rows:
+        p = PAPER_TABLE_I[r.condition]
+        t_rows.append([r.condition, *r.peak_ps, *r.peak_3dof, *r.mean_ps, *r.mean_3dof,
+                       *(x for pair in p for x in pair)])
+    res["table_I"] = {
+        r.condition: {"peak_ps": r.peak_ps, "peak_3dof": r.peak_3dof, "mean_ps": r.mean_ps,
+                      "mean_3dof": r.mean_3dof} for r in rows
+    }
+    files["wrist_table_I.csv"] = _csv_text(
+        ["condition", "peak_ps", "peak_ps_sd", "peak_3dof", "peak_3dof_sd", "mean_ps",
+         "mean_ps_sd", "mean_3dof", "mean_3dof_sd", "paper_peak_ps", "paper_peak_ps_sd",
+         "paper_peak_3dof", "paper_peak_3dof_sd", "paper_mean_ps", "paper_mean_ps_sd",
+         "paper_mean_3dof", "paper_mean_3dof_sd"], t_rows,
+    )
+
+    # 6. Real data.
+    data_dir = data_dir if data_dir is not None else default_data_dir()
+    if data_dir is not None:
+        _note(progress, "wrist: real recordings")
+        real = real_data_results(Path(data_dir))
+        res["real_data"] = real
+        real_rows = []
+        if "racing" in real:
+            rc = real["racing"]
+            real_rows.append(["racing propulsion, right hand in forearm", rc["n_frames"] -
+                              rc["n_missing"], rc["n_missing"], *rc["coefficients"],
+                              rc["thickness"], rc["thickness_deg_form"], rc["max_angle_deg"]])
+        for e in real.get("drill", []):
+            label = f"drill {e['joint']} subject {e['subject']}"
+            if "error" in e:
+                real_rows.append([label, e["n"], "", *[""] * 6, "", "", e["error"]])
+            else:
+                real_rows.append([label, e["n"], "", *e["coefficients"], e["thickness"],
+                                  e["thickness_deg_form"], e["max_angle_deg"]])
+        files["wrist_real_data.csv"] = _csv_text(
+            ["recording", "n_used", "n_missing", *COEFS, "thickness", "thickness_deg_footnote1",
+             "max_angle_deg_or_error"], real_rows,
+        )
+    else:
+        res["real_data"] = None
+
+    for name, text in files.items():
+        atomic_write_text(out / name, text)
+    atomic_write_text(out / "wrist_results.json", json.dumps(_jsonable(res), indent=2))
+    res["files"] = sorted(files) + ["wrist_results.json"]
+    if figures:
+        _note(progress, "wrist: figures")
+        res["figures"] = _figures(out, sessions, summary, res)
+    return res
+
+
+def _jsonable(x):
+    if isinstance(x, dict):
+        return {str(k): _jsonable(v) for k, v in x.items()}
+    if isinstance(x, list | tuple):
+        return [_jsonable(v) for v in x]
+    if isinstance(x, np.generic):
+        return x.item()
+    return x
+
+
+def _save(fig, path: Path) -> None:
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", dpi=110)
+    atomic_write_bytes(path, buf.getvalue())
+
+
+def _surface_axes(ax, fit_coefs, lim_deg: float = 20.0, color="C0", alpha=0.25):
+    g = np.linspace(-np.tan(np.radians(lim_deg)), np.tan(np.radians(lim_deg)), 15)
+    Y, Z = np.meshgrid(g, g)
+    X = donders_surface(fit_coefs, Y, Z)
+    # Plot in degrees of rotation vector units (paper convention).
+    ax.plot_surface(np.degrees(Y), np.degrees(Z), np.degrees(X), color=color, alpha=alpha,
+                    linewidth=0)
+
+
+def _figures(out: Path, sessions, summary, res) -> list[str]:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from .pointing import pointing_vector
+    from .rotations import matrix_from_rotvec
+
+    names = []
+    # Fig 3: one hand-held trial.
+    sim, fit = sessions[(PAPER_LIKE_SUBJECTS[0].name, "hand-held")]
+    r = sim["rotvec"][0]
+    n = pointing_vector(matrix_from_rotvec(r))
+    fig = plt.figure(figsize=(6, 5))
+    ax = fig.add_subplot(projection="3d")
+    ax.scatter(r[::4, 1], r[::4, 2], r[::4, 0], marker="x", s=6, label="rotation vectors r")
+    ax.scatter(n[::8, 1], n[::8, 2], n[::8, 0], facecolors="none", edgecolors="C1", s=8,
+               label="pointing vectors n")
+    g = np.linspace(-0.28, 0.28, 12)
+    Y, Z = np.meshgrid(g, g)
+    ax.plot_surface(Y, Z, donders_surface(fit.coefficients[0], Y, Z), alpha=0.3, color="C2")
+    ax.set_xlabel("y (left)")
+    ax.set_ylabel("z (up)")
+    ax.set_zlabel("x (forward / torsion)")
+    ax.set_title(f"Simulated trial: thickness {fit.thickness[0]:.3f} "
+                 f"({np.degrees(fit.thickness[0]):.2f} deg)")
+    ax.legend(loc="upper left", fontsize=7)
+    _save(fig, out / "wrist_fig3_trial.png")
+    plt.close(fig)
+    names.append("wrist_fig3_trial.png")
+
+    for tag, cond in (("fig5_hand_held", "hand-held"), ("fig6_robot_motors_off", "MO")):
+        fig = plt.figure(figsize=(11, 6.5))
+        for i, subj in enumerate(PAPER_LIKE_SUBJECTS):
+            _, f = sessions[(subj.name, cond)]
+            ax = fig.add_subplot(2, 3, i + 1, projection="3d")
+            for t in range(f.coefficients.shape[0]):
+                _surface_axes(ax, f.coefficients[t], color=f"C{t}")
+            ax.set_title(f"{subj.name} ({cond})", fontsize=9)
+            ax.set_xlabel("r_y [deg]", fontsize=7)
+            ax.set_ylabel("r_z [deg]", fontsize=7)
+            ax.set_zlabel("r_x [deg]", fontsize=7)
+            ax.set_zlim(-15, 15)
+            ax2 = fig.add_subplot(2, 3, i + 4)
+            w = 0.2
+            for t in range(f.coefficients.shape[0]):
+                ax2.bar(np.arange(6) + (t - 1.5) * w, f.coefficients[t], width=w, color=f"C{t}")
+            ax2.axhline(0.5, color="k", ls=":", lw=0.8)
+            ax2.axhline(-0.5, color="k", ls=":", lw=0.8)
+            ax2.set_xticks(range(6), COEFS)
+            ax2.set_ylim(-0.8, 0.8)
+        fig.suptitle(f"Donders surfaces of 4 trials per simulated subject: {cond} "
+                     "(dotted: C5 = -1/2 Fick, +1/2 Helmholtz)")
+        fig.tight_layout()
+        _save(fig, out / f"wrist_{tag}.png")
+        plt.close(fig)
+        names.append(f"wrist_{tag}.png")
+
+    # Closing the loop: C5 per condition.
+    fig, ax = plt.subplots(figsize=(7, 4))
+    labels = list(summary)
+    for i, subj in enumerate(PAPER_LIKE_SUBJECTS):
+        c5 = [sessions[(subj.name, c)][1].coefficients[:, 4].mean() for c in labels]
+        ax.plot(labels, c5, "o-", label=subj.name, color=f"C{i}")
+    ax.axhline(0.5, color="k", ls=":", label="Helmholtz")
+    ax.set_ylabel("C5 (twist)")
+    ax.set_title("Twist of the Donders surface by robot condition (loading model)")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    _save(fig, out / "wrist_twist_by_condition.png")
+    plt.close(fig)
+    names.append("wrist_twist_by_condition.png")
+
+    # Table I bars.
+    fig, axes = plt.subplots(1, 2, figsize=(10, 3.8))
+    conds = list(res["table_I"])
+    for ax, key, title in ((axes[0], "peak", "Peak"), (axes[1], "mean", "Mean")):
+        for j, task in enumerate(("ps", "3dof")):
+            ours = [res["table_I"][c][f"{key}_{task}"][0] for c in conds]
+            paper = [PAPER_TABLE_I[c][(0 if key == "peak" else 2) + j][0] for c in conds]
+            x = np.arange(len(conds)) + (j - 0.5) * 0.4
+            ax.bar(x, ours, width=0.18, color=f"C{j}", label=f"{task} (simulated)")
+            ax.bar(x + 0.18, paper, width=0.18, color=f"C{j}", alpha=0.4,
+                   label=f"{task} (paper)")
+        ax.set_xticks(range(len(conds)), conds)
+        ax.set_ylabel("|tau_sens^PS| [N m]")
+        ax.set_title(f"{title} PS interaction torque (Table I)")
+        ax.legend(fontsize=7)
+    fig.tight_layout()
+    _save(fig, out / "wrist_table_I.png")
+    plt.close(fig)
+    names.append("wrist_table_I.png")
+    return names
+
+
+def report_section(out_dir: Path, *, quick: bool, progress: Progress | None = None) -> Section:
+    """Run the study and return its part of the ``armposture reproduce`` report.
+
+    Args:
+        out_dir: folder for the figures and tables.
+        quick: small settings (a few seconds).
+        progress: progress callback.
+
+    Returns:
+        The :class:`~armposture.report.Section` with the paper comparisons.
+    """
+    out_dir = Path(out_dir)
+    res = run_study(out_dir, quick=quick, progress=progress)
+    cg = res["clock_game"]
+    idr = res["identification"]
+    pi = res["perceived_inertia"]["FC3"]
+    comps = [
+        Comparison("C5 of the Fick gimbal", round(res["fick_C5"], 12), -0.5, "", "exact",
+                   "000 eq 7"),
+        Comparison("C5 of the Helmholtz gimbal", round(res["helmholtz_C5"], 12), 0.5, "",
+                   "exact", "000 eq 7"),
+        Comparison("mean C5, hand-held (simulated subjects)", round(cg["hand-held"]["C5_mean"], 3),
+                   "personal, either sign", "", "styles set by the simulated subjects",
+                   "000 Fig 5"),
+        Comparison("mean C5, robot motors off", round(cg["MO"]["C5_mean"], 3), "> 0, near +1/2",
+                   "", "loading model of armposture.wrist.clock_game", "000 Fig 6"),
+        Comparison("mean |C4|, |C6| robot motors off",
+                   f"{abs(cg['MO']['C4_mean']):.3f}, {abs(cg['MO']['C6_mean']):.3f}", "small", "",
+                   "", "000 section V"),
+        Comparison("g_PS identified", round(idr["g_PS"], 4), 2.254, "N m",
+                   f"{idr['g_PS_error_pct']:+.1f} % (simulated tests)", "001 III-B"),
+        Comparison("b_PS identified", round(idr["b_PS"], 4), 0.055, "N m s/rad",
+                   f"{idr['b_PS_error_pct']:+.1f} % after the controller-latency correction "
+                   f"(raw eq 7: {idr['b_PS_raw']:.4f})", "001 III-C"),
+        Comparison("B_PS identified", round(idr["B_PS"], 5), 0.012, "kg m^2",
+                   f"{idr['B_PS_error_pct']:+.1f} %", "001 III-C"),
+        Comparison("perceived inertia, K_P = 250", round(pi["simulated"], 5), 0.0037, "kg m^2",
+                   f"eq 3 gives {pi['theory']:.5f}; change {pi['reduction_pct']:+.0f} % "
+                   "(paper -70 %)", "001 IV-A"),
+    ]
+    for c, r in res["table_I"].items():
+        p = PAPER_TABLE_I[c]
+        comps.append(Comparison(f"Table I {c}: peak PS / 3-DOF",
+                                f"{r['peak_ps'][0]:.3f} / {r['peak_3dof'][0]:.3f}",
+                                f"{p[0][0]} / {p[1][0]}", "N m",
+                                "PS task fixed on MO; the rest predicted", "001 Table I"))
+    real = res.get("real_data") or {}
+    if "racing" in real:
+        comps.append(Comparison("thickness, real hand-in-forearm (wheelchair racing)",
+                                round(real["racing"]["thickness"], 4), "0.017-0.05 (1-3 deg)",
+                                "tan(theta/2)", "not a pointing task; no instructed primary",
+                                "000 III-B"))
+    figs = [(out_dir / f, f.replace("wrist_", "").replace(".png", "").replace("_", " "))
+            for f in res.get("figures", [])]
+    metrics = {
+        "fick_C5": res["fick_C5"], "helmholtz_C5": res["helmholtz_C5"],
+        "handheld_C5_mean": cg["hand-held"]["C5_mean"], "MO_C5_mean": cg["MO"]["C5_mean"],
+        "g_PS": idr["g_PS"], "b_PS": idr["b_PS"], "B_PS": idr["B_PS"],
+        "perceived_inertia_FC3": pi["simulated"],
+    }
+    return Section(
+        key="wrist",
+        title="Wrist pointing: Donders surfaces and the InMotion3 robot",
+        summary=(
+            "Simulated subjects (personal Donders surfaces, thickness 1-3 deg) play the clock "
+            "game hand-held and attached to a simulated InMotion3 PS axis; the robot's PS "
+            "dynamics are identified from simulated noisy tests and force-controlled (eqs 2-5). "
+            "All subject and robot data are simulated; the real recordings are a wheelchair "
+            "racing trial (hand in forearm from marker clusters) and the drill postures."
+        ),
+        figures=figs,
+        tables={f: out_dir / f for f in res["files"] if f.endswith(".csv")},
+        comparisons=comps,
+        metrics={k: float(v) for k, v in metrics.items()},
+    )

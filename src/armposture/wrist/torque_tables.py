@@ -1,0 +1,214 @@
+"""Interaction torques of the PS axis under MO, GC and FC1-FC4 (paper 001, Table I).
+
+Two tasks, each simulated in closed loop (:func:`~armposture.wrist.force_control.simulate_ps_axis`)
+with the user as an impedance tracking a planned PS trajectory:
+
+* **PS task** (1 DOF, section IV-B1): from the centre to the left target and
+  back, then to the right target and back, 3 times; AA and FE locked. The
+  amplitude and timing are not given by the paper; we take ``0.6 rad`` and
+  ``0.5 s`` per centre-target movement (pauses 0.15 s at a target, 0.5 s at the
+  centre), chosen so that the MO row lands near the paper's (it fixes the task);
+  the GC and FC rows are then predictions of the model.
+* **3-DOF task** (clock game, section IV-B2): the PS trajectory is the one a
+  simulated subject produces under the loading model of
+  :mod:`armposture.wrist.clock_game` for that condition (the subject's torsion
+  depends on how heavy the PS axis feels). The coupling of the AA/FE motion into
+  the PS axis is neglected, as paper 001 does (only PS is force-controlled).
+
+Peak and mean are ``max |tau|`` and ``mean |tau|`` of the load-cell torque over
+a trial; Table I gives the mean and SD over subjects.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .clock_game import (
+    PAPER_LIKE_SUBJECTS,
+    ClockGame,
+    SimulatedSubject,
+    min_jerk,
+    robot_torsional_stiffness,
+    simulate_trials,
+)
+from .force_control import (
+    TABLE_I_CONDITIONS,
+    Condition,
+    HumanImpedance,
+    perceived_dynamics,
+    simulate_ps_axis,
+)
+from .inmotion3 import PAPER_PS_AXIS, PSAxisParameters
+
+__all__ = [
+    "PAPER_TABLE_I",
+    "TorqueRow",
+    "ps_task_plan",
+    "clock_task_plan",
+    "torque_statistics",
+    "torque_table",
+]
+
+#: Table I of paper 001: (peak PS, peak 3-DOF, mean PS, mean 3-DOF), (mean, SD) [N m].
+PAPER_TABLE_I: dict[str, tuple[tuple[float, float], ...]] = {
+    "MO": ((1.306, 0.055), (0.553, 0.441), (0.427, 0.071), (0.167, 0.131)),
+    "GC": ((0.598, 0.099), (0.522, 0.198), (0.230, 0.038), (0.158, 0.062)),
+    "FC1": ((0.206, 0.059), (0.155, 0.009), (0.072, 0.012), (0.056, 0.004)),
+    "FC2": ((0.181, 0.048), (0.151, 0.185), (0.061, 0.017), (0.049, 0.004)),
+    "FC3": ((0.162, 0.028), (0.139, 0.021), (0.057, 0.007), (0.043, 0.004)),
+    "FC4": ((0.135, 0.024), (0.108, 0.014), (0.081, 0.066), (0.037, 0.002)),
+}
+
+
+def ps_task_plan(
+    amplitude: float = 0.6,
+    movement_time: float = 0.5,
+    target_dwell: float = 0.15,
+    centre_dwell: float = 0.5,
+    n_pairs: int = 3,
+    rate: float = 200.0,
+) -> np.ndarray:
+    """Planned PS angle of the 1-DOF task [rad], shape ``(n,)``.
+
+    From the centre to the left target (+amplitude) and back, then to the right
+    target (-amplitude) and back, ``n_pairs`` times; minimum-jerk movements.
+
+    Args:
+        amplitude: target angle [rad].
+        movement_time: duration of each centre-target movement [s].
+        target_dwell: pause at a target [s].
+        centre_dwell: pause at the centre [s].
+        n_pairs: left-right pairs.
+        rate: sampling rate [Hz].
+
+    Returns:
+        The plan, starting and ending at rest at 0.
+    """
+    tau = np.arange(0.0, movement_time, 1.0 / rate) / movement_time
+    s = min_jerk(tau)
+    centre = np.zeros(int(centre_dwell * rate))
+    parts = [centre]
+    for _ in range(n_pairs):
+        for sign in (1.0, -1.0):
+            a = sign * amplitude
+            parts += [a * s, np.full(int(target_dwell * rate), a), a * (1.0 - s), centre]
+    return np.concatenate(parts)
+
+
+def clock_task_plan(
+    subject: SimulatedSubject,
+    condition: Condition,
+    rng: np.random.Generator,
+    *,
+    robot: PSAxisParameters = PAPER_PS_AXIS,
+    estimates: PSAxisParameters = PAPER_PS_AXIS,
+    rate: float = 200.0,
+) -> np.ndarray:
+    """PS trajectory of one clock-game trial of a subject under a condition [rad].
+
+    Args:
+        subject: simulated subject.
+        condition: MO, GC or FC.
+        rng: random generator.
+        robot: true PS dynamics.
+        estimates: controller's estimates.
+        rate: sampling rate [Hz].
+
+    Returns:
+        ``q_PS(t)``, shape ``(n,)``.
+    """
+    game = ClockGame(rate=rate)
+    k_r = robot_torsional_stiffness(perceived_dynamics(condition, robot, estimates), game)
+    out = simulate_trials(subject, rng, robot_stiffness=k_r, n_trials=1, game=game)
+    q = out["q_robot"][0, :, 0]
+    ramp = min_jerk(np.arange(len(q)) / (0.5 * rate))  # start from rest at q_PS(0) = 0
+    return q * ramp
+
+
+def torque_statistics(tau) -> tuple[np.ndarray, np.ndarray]:
+    """Peak ``max |tau|`` and mean ``mean |tau|`` over the last axis [N m]."""
+    a = np.abs(np.asarray(tau, float))
+    return a.max(axis=-1), a.mean(axis=-1)
+
+
+@dataclass(frozen=True)
+class TorqueRow:
+    """One row of Table I: mean and SD over subjects [N m].
+
+    Attributes:
+        condition: ``"MO"``, ``"GC"``, ``"FC1"``...
+        peak_ps: ``(mean, sd)`` of the peak torque, PS task.
+        peak_3dof: same, clock game.
+        mean_ps: ``(mean, sd)`` of the mean torque, PS task.
+        mean_3dof: same, clock game.
+    """
+
+    condition: str
+    peak_ps: tuple[float, float]
+    peak_3dof: tuple[float, float]
+    mean_ps: tuple[float, float]
+    mean_3dof: tuple[float, float]
+
+
+def torque_table(
+    rng: np.random.Generator,
+    *,
+    subjects: tuple[SimulatedSubject, ...] = PAPER_LIKE_SUBJECTS,
+    conditions: tuple[Condition, ...] = TABLE_I_CONDITIONS,
+    robot: PSAxisParameters = PAPER_PS_AXIS,
+    estimates: PSAxisParameters = PAPER_PS_AXIS,
+    rate: float = 200.0,
+    sensor_noise: float = 0.005,
+    n_pairs: int = 3,
+    human: HumanImpedance | None = None,
+) -> list[TorqueRow]:
+    """Simulate both tasks for every subject and condition; Table I rows.
+
+    Subjects differ in the PS task by +-10 % of amplitude and movement time
+    (drawn from ``rng``) and in the clock game by their Donders styles.
+
+    Args:
+        rng: random generator.
+        subjects: simulated subjects (3 in the paper).
+        conditions: rows (MO, GC, FC1-FC4).
+        robot: true PS dynamics.
+        estimates: controller's estimates.
+        rate: control rate [Hz].
+        sensor_noise: load-cell noise SD [N m].
+        n_pairs: left-right pairs of the PS task.
+        human: the user's impedance.
+
+    Returns:
+        One :class:`TorqueRow` per condition.
+    """
+    ns = len(subjects)
+    scale = rng.uniform(0.9, 1.1, (ns, 2))
+    ps_plans = [
+        ps_task_plan(0.6 * a, 0.5 * t, n_pairs=n_pairs, rate=rate) for a, t in scale
+    ]
+    m = max(len(p) for p in ps_plans)
+    ps_plans = np.stack([np.pad(p, (0, m - len(p))) for p in ps_plans])
+    rows = []
+    for cond in conditions:
+        sim = simulate_ps_axis(
+            ps_plans, cond, control_rate=rate, robot=robot, estimates=estimates, human=human,
+            sensor_noise=sensor_noise, rng=rng,
+        )
+        pk_ps, mn_ps = torque_statistics(sim.tau_sensed)
+        clock = [clock_task_plan(s, cond, rng, robot=robot, estimates=estimates, rate=rate)
+                 for s in subjects]
+        mc = max(len(c) for c in clock)
+        clock = np.stack([np.pad(c, (0, mc - len(c))) for c in clock])
+        sim3 = simulate_ps_axis(
+            clock, cond, control_rate=rate, robot=robot, estimates=estimates, human=human,
+            sensor_noise=sensor_noise, rng=rng,
+        )
+        pk_3, mn_3 = torque_statistics(sim3.tau_sensed)
+
+        def ms(x):
+            return (float(np.mean(x)), float(np.std(x, ddof=1)) if len(x) > 1 else 0.0)
+
+        rows.append(TorqueRow(cond.name, ms(pk_ps), ms(pk_3), ms(mn_ps), ms(mn_3)))
+    return rows
