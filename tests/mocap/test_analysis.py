@@ -85,3 +85,22 @@ def test_helpers():
 
     with pytest.raises(InputError, match="cannot guess"):
         guess_preset(Recording({"X": np.zeros((3, 3))}, 10.0))
+
+
+def test_cli_reaching_with_recording(shared_data, tmp_path, capsys):
+    from armposture.cli import main
+
+    code = main(["reaching", "-o", str(tmp_path), "--quick", "--no-criterion-two",
+                 "--recording", str(shared_data / BOX)])
+    assert code == 0
+    assert (tmp_path / "markers_analogs" / "frames.csv").is_file()
+    assert "pyomeca_box_lifting" in capsys.readouterr().out
+
+
+def test_cli_reaching_bad_recording(tmp_path, capsys):
+    from armposture.cli import main
+
+    bad = tmp_path / "broken.c3d"
+    bad.write_bytes(b"garbage" * 100)
+    assert main(["reaching", "-o", str(tmp_path), "--recording", str(bad)]) == 2
+    assert "broken.c3d" in capsys.readouterr().err

@@ -299,8 +299,8 @@ def run_study(out_dir: Path, *, quick: bool = False, seed: int = 0,
 
     Args:
         out_dir: output folder (created).
-        quick: two subjects, one repeat per start target (a few seconds without
-            Criterion II; Criterion II costs about a millisecond per sample).
+        quick: two subjects, one repeat per start target (about 2 s without
+            Criterion II, 20 s with it: Criterion II costs about 2 ms per sample).
         seed: seed of the simulation.
         progress: optional progress callback.
         criterion_two: run Criterion II (and the combination).

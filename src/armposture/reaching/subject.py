@@ -30,7 +30,10 @@ Everything this module produces is a simulation and is labelled so
   wrist on the segment elbow-fingertip at the forearm's length from the elbow. The
   shoulder is fixed at the origin (subjects strapped to the chair back).
 * **Measurement noise**: white Gaussian noise of ``marker_noise`` (2 mm) on each
-  coordinate of the measured elbow and wrist centres, at 100 Hz.
+  coordinate of the measured elbow and wrist centres, sampled at ``rate`` = 50 Hz
+  (the paper does not give its capture rate; 50 Hz resolves reaches whose power is
+  below 6 Hz and keeps Criterion II, about 2 ms per sample, at a few minutes for the
+  1,400 trials of the full protocol).
 """
 
 from __future__ import annotations
@@ -88,7 +91,7 @@ class SubjectModel:
     trial_sd: float = math.radians(3.75)
     marker_noise: float = 0.002
     pointing_sd: float = 0.003
-    rate: float = 100.0
+    rate: float = 50.0
     upper_arm_length: float | None = None
     forearm_length: float | None = None
     hand_length: float | None = None
