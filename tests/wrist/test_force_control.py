@@ -1,0 +1,82 @@
+"""Force control (eqs 2-5): perceived dynamics, eq 3 in closed loop, Table I ordering."""
+
+import numpy as np
+import pytest
+
+from armposture.exceptions import InputError, TrajectoryError
+from armposture.wrist import force_control as fc
+from armposture.wrist.identification import (
+    filtered_derivatives,
+    fit_inertia_friction,
+    simulate_backdriven_test,
+)
+from armposture.wrist.inmotion3 import PAPER_PS_AXIS, PSAxisParameters
+
+
+def measured_inertia(cond, rate, delay, seed=0, estimates=PAPER_PS_AXIS, duration=8.0):
+    sim = simulate_backdriven_test(np.random.default_rng(seed), cond, rate=rate,
+                                   delay_steps=delay, duration=duration, estimates=estimates)
+    _, qd, qdd, tau = filtered_derivatives(sim.q_measured, sim.tau_sensed, rate)
+    e = int(rate)
+    return fit_inertia_friction(tau[e:-e], qd[e:-e], qdd[e:-e])
+
+
+def test_perceived_dynamics_formulas():
+    est = PSAxisParameters(inertia=0.013, damping=0.061, gravity=2.2)
+    p = fc.perceived_dynamics(fc.FC3, PAPER_PS_AXIS, est)
+    k = 0.013 * 250
+    assert p.inertia == pytest.approx(0.012 / k)
+    assert p.damping == pytest.approx((0.055 - 0.061) / k) and p.damping < 0
+    assert fc.perceived_dynamics(fc.MO) == PAPER_PS_AXIS
+    assert fc.perceived_dynamics(fc.GC).gravity == 0.0
+    assert fc.perceived_inertia_theory(250) == pytest.approx(0.004)
+    # The paper's 0.0037 kg m^2 corresponds to B_hat about 8 % above B.
+    assert fc.perceived_inertia_theory(250, 0.012, 0.013) == pytest.approx(0.0037, abs=1e-4)
+
+
+def test_control_torque_is_eq5_in_user_torque_form():
+    tau = fc.control_torque(fc.FC3, 0.2, 1.0, 0.5)
+    assert tau == pytest.approx(0.055 * 1.0 + 2.254 * np.sin(0.2) + (0.012 * 250 - 1) * 0.5)
+    assert fc.control_torque(fc.MO, 0.2, 1.0, 0.5) == 0.0
+    assert fc.control_torque(fc.GC, 0.2, 1.0, 0.5) == pytest.approx(2.254 * np.sin(0.2))
+
+
+def test_closed_loop_perceived_inertia_agrees_with_eq3():
+    # At the robot's 200 Hz with one sample of delay the sampled loop adds ~5 %;
+    # the gap shrinks with the latency (continuous-time eq 3 is the limit).
+    dev200 = measured_inertia(fc.FC3, 200.0, 1).inertia / 0.004 - 1
+    dev1k = measured_inertia(fc.FC3, 1000.0, 1).inertia / 0.004 - 1
+    assert abs(dev200) < 0.07
+    assert abs(dev1k) < 0.015
+    assert abs(dev1k) < abs(dev200) / 3
+
+
+def test_overestimated_friction_gives_negative_perceived_friction():
+    est = PSAxisParameters(inertia=0.012, damping=0.075, gravity=2.254)
+    fit = measured_inertia(fc.FC3, 1000.0, 0, estimates=est)
+    assert fit.damping < 0
+    assert fit.damping == pytest.approx((0.055 - 0.075) / 3, abs=0.002)
+
+
+def test_bad_inputs():
+    with pytest.raises(InputError):
+        fc.Condition("bad", True, -1.0)
+    with pytest.raises(TrajectoryError):
+        fc.simulate_ps_axis(np.zeros(2), fc.MO)
+    with pytest.raises(InputError):
+        fc.simulate_ps_axis(np.zeros(10), fc.MO, sensor_noise=0.1)
+
+
+def test_table_one_ordering_and_reductions():
+    from armposture.wrist.clock_game import PAPER_LIKE_SUBJECTS
+    from armposture.wrist.torque_tables import torque_table
+
+    rows = {r.condition: r for r in torque_table(
+        np.random.default_rng(0), subjects=PAPER_LIKE_SUBJECTS[:2], n_pairs=1,
+        conditions=(fc.MO, fc.GC, fc.FC3, fc.FC4))}
+    # Gravity compensation removes most of the PS-task torque, force control more.
+    assert rows["MO"].peak_ps[0] > 2 * rows["GC"].peak_ps[0] > 2 * rows["FC3"].peak_ps[0]
+    assert rows["MO"].mean_ps[0] > rows["GC"].mean_ps[0] > rows["FC3"].mean_ps[0]
+    # The paper: -90 % peak with FC4 against MO in the PS task (we accept 80-97 %).
+    assert 0.80 < 1 - rows["FC4"].peak_ps[0] / rows["MO"].peak_ps[0] < 0.97
+    assert rows["MO"].peak_3dof[0] > rows["FC3"].peak_3dof[0]

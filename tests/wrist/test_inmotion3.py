@@ -1,0 +1,63 @@
+"""InMotion3 kinematics: eq 10 orientation, spatial Jacobian vs finite differences, adjoint."""
+
+import numpy as np
+
+from armposture.wrist import inmotion3 as im
+from armposture.wrist.gimbals import robot_matrix
+
+
+def configs(seed, n=20):
+    return np.random.default_rng(seed).uniform(-0.6, 0.6, (n, 3))
+
+
+def test_sensor_orientation_is_eq10():
+    q = configs(0)
+    T = im.sensor_pose(q)
+    np.testing.assert_allclose(T[:, :3, :3], robot_matrix(q[:, 0], q[:, 1], q[:, 2]), atol=1e-15)
+    # At rest the sensor is l ahead and d below the FE axis, which is a + c ahead of O.
+    g = im.InMotion3Geometry()
+    np.testing.assert_allclose(im.sensor_pose(np.zeros(3))[:3, 3], [g.a + g.c + g.l, 0, -g.d])
+
+
+def test_spatial_jacobian_matches_finite_differences_on_se3():
+    h = 1e-6
+    for q in configs(1, 5):
+        J = im.spatial_jacobian(q)
+        T = im.sensor_pose(q)
+        for i in range(3):
+            dq = np.zeros(3)
+            dq[i] = h
+            Td = (im.sensor_pose(q + dq) - im.sensor_pose(q - dq)) / (2 * h)
+            xi_hat = Td @ np.linalg.inv(T)  # spatial twist (Murray): T' T^-1
+            v, w = xi_hat[:3, 3], np.array([xi_hat[2, 1], xi_hat[0, 2], xi_hat[1, 0]])
+            np.testing.assert_allclose(J[:, i], np.r_[v, w], atol=1e-8)
+
+
+def test_ps_torque_of_a_handle_force_is_moment_about_the_ps_axis():
+    rng = np.random.default_rng(2)
+    for q in configs(3, 5):
+        f_s = rng.normal(size=3)
+        m_s = rng.normal(size=3) * 0.1
+        T = im.sensor_pose(q)
+        R, p = T[:3, :3], T[:3, 3]
+        tau = im.joint_torques_from_sensor_wrench(q, np.r_[f_s, m_s])
+        # PS axis is x0 through the origin: moment of the wrench about it.
+        expected_ps = np.array([1.0, 0, 0]) @ (np.cross(p, R @ f_s) + R @ m_s)
+        np.testing.assert_allclose(tau[0], expected_ps, atol=1e-12)
+
+
+def test_power_is_invariant():
+    rng = np.random.default_rng(4)
+    for q in configs(5, 5):
+        qd = rng.normal(size=3)
+        F_s = rng.normal(size=6)
+        tau = im.joint_torques_from_sensor_wrench(q, F_s)
+        V_s = im.spatial_jacobian(q) @ qd  # spatial twist
+        F_0 = im.wrench_in_base(F_s, im.sensor_pose(q))
+        np.testing.assert_allclose(tau @ qd, F_0 @ V_s, atol=1e-12)
+
+
+def test_ps_dynamics_and_housing_mass():
+    np.testing.assert_allclose(im.ps_axis_torque(0.3, 1.0, 2.0),
+                               0.012 * 2.0 + 0.055 * 1.0 + 2.254 * np.sin(0.3))
+    assert 1.3 < im.housing_mass_from_gravity() < 1.6
