@@ -38,6 +38,20 @@ def main(argv: list[str] | None = None) -> dict:
         print(res.text())
         print()
         results[name] = res.summary()
+    if "wheelchair_propulsion" in args.samples:
+        from armposture.mocap.segments import cluster_rigidity
+
+        static = read_c3d(datasets.fetch("wheelchair_static")).markers
+        moving = read_c3d(datasets.fetch("wheelchair_propulsion")).markers
+        rows = []
+        print("wheelchair clusters, static trial against propulsion (mm):")
+        for cluster in ("ScapulaR", "ArmR", "ForearmR", "GloveR"):
+            for row in cluster_rigidity(static, moving, tuple(f"{cluster}{i}" for i in (1, 2, 3))):
+                rows.append(row)
+                print(f"  {row['pair']:22s} static {row['static_mm']:7.1f}  movement "
+                      f"{row['movement_mean_mm']:7.1f} +- {row['movement_sd_mm']:4.1f}  max dev "
+                      f"{row['max_deviation_mm']:5.1f}")
+        results["wheelchair_cluster_rigidity"] = rows
     return results
 
 

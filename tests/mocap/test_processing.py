@@ -149,3 +149,21 @@ def test_missing_marker_in_map(shared_data):
         joint_centres(rec, "kineticstoolkit_tennis_serve")
     with pytest.raises(InputError, match="presets"):
         joint_centres(rec, "nope")
+
+
+def test_cluster_rigidity_static_vs_movement(shared_data):
+    from armposture.mocap.segments import cluster_rigidity
+
+    static = read_c3d(shared_data / "kineticstoolkit/kinematics_racing_static.c3d").markers
+    moving = read_c3d(shared_data / "kineticstoolkit/kinematics_racing_propulsion.c3d").markers
+    rows = cluster_rigidity(static, moving, ("ArmR1", "ArmR2", "ArmR3"))
+    assert len(rows) == 3
+    for r in rows:
+        assert 30 < r["static_mm"] < 60  # 43-mm cluster triangles
+        assert r["max_deviation_mm"] < 5.0
+    # a marker moved by 1 cm in the movement shows up
+    shifted = dict(moving)
+    shifted["ArmR1"] = moving["ArmR1"] + np.array([0.01, 0.0, 0.0])
+    worst = max(r["max_deviation_mm"] for r in cluster_rigidity(static, shifted,
+                                                                 ("ArmR1", "ArmR2", "ArmR3")))
+    assert worst > 5.0

@@ -148,6 +148,12 @@ class RecordingAnalysis:
         for k, e in self.errors.items():
             lines.append(f"  {k}: RMS error {e['rms_deg']:.1f} deg, mean error "
                          f"{e['mean_deg']:+.1f} deg, p_TJ {e['p_TJ']:.2f} ({e['frames']} frames)")
+            if "frames_axis_30deg_from_vertical" in e:
+                lines.append(
+                    f"    without the hanging-arm frames (shoulder-wrist axis within 30 deg of "
+                    f"the vertical): RMS {e['rms_deg_axis_30deg_from_vertical']:.1f}, mean "
+                    f"{e['mean_deg_axis_30deg_from_vertical']:+.1f} deg "
+                    f"({e['frames_axis_30deg_from_vertical']} frames)")
         if self.cycles:
             lines.append(f"  {len(self.cycles)} cycles; median p_TJ per cycle: "
                          + ", ".join(f"{k} {v}" for k, v in s["cycle_p_TJ_median"].items()))
@@ -439,6 +445,12 @@ def analyse_recording(
             notes.append("Criterion II assumes gravity along -z of the base frame; the base "
                          "frame follows the thorax, so trunk lean tilts gravity in the model")
 
+    # Frames where the shoulder-wrist axis is within 30 deg of the swivel reference
+    # (arm hanging down): u of eq 68 is ill-conditioned there, for the measured angle
+    # and the criteria alike; errors are also given without them.
+    with np.errstate(invalid="ignore", divide="ignore"):
+        cos_ref = -w[:, 2] / np.linalg.norm(w, axis=1)
+    conditioned = cos_ref < math.cos(math.radians(30.0))
     errors = {}
     for k in ("criterion_one", "criterion_two"):
         if k not in swivel:
@@ -451,6 +463,15 @@ def analyse_recording(
                      "mean_deg": _r(math.degrees(float(np.mean(d)))),
                      "p_TJ": _r(_slope(meas[both], swivel[k][both])),
                      "frames": int(both.sum())}
+        good = both & conditioned
+        if good.sum() >= 3:
+            d = _wrap(swivel[k][good] - meas[good])
+            errors[k].update({
+                "rms_deg_axis_30deg_from_vertical": _r(
+                    math.degrees(float(np.sqrt(np.mean(d * d))))),
+                "mean_deg_axis_30deg_from_vertical": _r(math.degrees(float(np.mean(d)))),
+                "frames_axis_30deg_from_vertical": int(good.sum()),
+            })
     cycles = cycles_from_wrist(w, recording.rate)
     cycle_slopes = {
         k: [_slope(meas[a:b], swivel[k][a:b]) for a, b in cycles]

@@ -7,6 +7,7 @@ triangle; :func:`segment_length_report` says how far from rigid the data are.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import asdict, dataclass
 
 import numpy as np
@@ -14,7 +15,12 @@ import numpy as np
 from .._validation import as_vectors
 from ..exceptions import DegenerateFitError
 
-__all__ = ["SegmentLengthStats", "segment_lengths", "segment_length_stats"]
+__all__ = [
+    "SegmentLengthStats",
+    "cluster_rigidity",
+    "segment_lengths",
+    "segment_length_stats",
+]
 
 
 @dataclass(frozen=True)
@@ -89,3 +95,43 @@ def segment_length_stats(name: str, proximal: np.ndarray, distal: np.ndarray) ->
         100.0 * sd / mean,
         100.0 * float(seg.max() - seg.min()) / mean,
     )
+
+
+def cluster_rigidity(
+    static: Mapping[str, np.ndarray], moving: Mapping[str, np.ndarray], names: tuple[str, ...]
+) -> list[dict[str, float | str]]:
+    """Inter-marker distances of a rigid cluster: static trial against the movement.
+
+    A cluster whose distances change between the static calibration trial and the
+    movement has a loose or swapped marker (or the static trial calibrates a
+    different placement).
+
+    Args:
+        static: markers of the static trial (name -> ``(frames, 3)`` [m]).
+        moving: markers of the movement trial.
+        names: the cluster's markers.
+
+    Returns:
+        One row per marker pair: static median distance, movement mean and SD, and the
+        largest deviation from the static distance [mm].
+    """
+    rows: list[dict[str, float | str]] = []
+    for i, a in enumerate(names):
+        for b in names[i + 1 :]:
+            d0 = np.linalg.norm(static[a] - static[b], axis=1)
+            d1 = np.linalg.norm(moving[a] - moving[b], axis=1)
+            d0, d1 = d0[np.isfinite(d0)], d1[np.isfinite(d1)]
+            if not (d0.size and d1.size):
+                rows.append({"pair": f"{a}-{b}", "static_mm": float("nan"),
+                             "movement_mean_mm": float("nan"), "movement_sd_mm": float("nan"),
+                             "max_deviation_mm": float("nan")})
+                continue
+            ref = float(np.median(d0))
+            rows.append({
+                "pair": f"{a}-{b}",
+                "static_mm": round(1e3 * ref, 2),
+                "movement_mean_mm": round(1e3 * float(d1.mean()), 2),
+                "movement_sd_mm": round(1e3 * float(d1.std()), 2),
+                "max_deviation_mm": round(1e3 * float(np.max(np.abs(d1 - ref))), 2),
+            })
+    return rows
