@@ -14,7 +14,8 @@ def _load(name):
 def test_mocap_real_recordings_runs_small(shared_data, monkeypatch, tmp_path):
     monkeypatch.setenv("ARMPOSTURE_DATA", str(shared_data))
     out = _load("mocap_real_recordings").main(["-o", str(tmp_path), "--quick"])
-    assert set(out) == {"box_lifting", "wheelchair_propulsion", "tennis_serve"}
+    assert {"box_lifting", "wheelchair_propulsion", "tennis_serve"} <= set(out)
+    assert all(r["max_deviation_mm"] < 5 for r in out["wheelchair_cluster_rigidity"])
     assert out["box_lifting"]["frames"] == 200
     assert (tmp_path / "wheelchair_propulsion" / "summary.json").is_file()
 
