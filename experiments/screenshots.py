@@ -66,7 +66,10 @@ def viewer_scene(path: Path) -> Path:
         "elbow circle, swivel sector and manipulability ellipsoid")
 
 
-def main(argv=None):
+def main(argv=None, page=None):
+    """Write the screenshots; ``page`` reuses an open playwright page (tests)."""
+    import contextlib
+
     from armposture.viz.browser import headless_page, image_spread
 
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
@@ -74,7 +77,9 @@ def main(argv=None):
     parser.add_argument("--skip-report", action="store_true")
     args = parser.parse_args(argv)
     written = {}
-    with tempfile.TemporaryDirectory() as tmp, headless_page(900, 560) as page:
+    browser = contextlib.nullcontext(page) if page is not None else headless_page(900, 560)
+    with tempfile.TemporaryDirectory() as tmp, browser as page:
+        page.set_viewport_size({"width": 900, "height": 560})
         scene = viewer_scene(Path(tmp) / "viewer.html")
         page.goto(scene.as_uri())
         page.wait_for_function("window.armposture_scene_ready === true")
