@@ -60,7 +60,7 @@ def run(args: argparse.Namespace) -> int:
           f"max {im['inverse_max_rules_plane_error_low_deg']:.1f} deg); "
           f"{int(im['inverse_requests_with_limit_rejections'])} of "
           f"{int(im['inverse_requests'])} requests with postures outside the joint limits")
-    for path, _ in sr.figures:
+    for path, _ in sr.figures + inv.figures:
         print(f"wrote {path}")
     for path in list(sr.tables.values()) + list(inv.tables.values()):
         print(f"wrote {path}")

@@ -36,7 +36,7 @@ are reported.
 from __future__ import annotations
 
 import json
-from dataclasses import dataclass, field, fields
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -186,7 +186,7 @@ def _plane_angle(b1: np.ndarray, b2: np.ndarray) -> float:
     return float(np.arccos(min(1.0, c)))
 
 
-def _a3_tan_psi(x: dict[str, float]) -> float:
+def _a3_tan_psi(x: dict[str, Any]) -> Any:
     """tan(Psi) of eqs A1 and A3 (delta2 = pi), with the exact b of A1."""
     s, c = np.sin, np.cos
     th0, th1, et0, et1 = x["theta0"], x["theta1"], x["eta0"], x["eta1"]
@@ -199,22 +199,47 @@ def _a3_tan_psi(x: dict[str, float]) -> float:
     bz = (et1 * s(th0) * s(d1) * (th1 * c(th0) - be1 * c(be0) * c(g0))
           + al1 * s(be0) * s(d3) * (th1 * c(th0) * c(g0) - be1 * c(be0))
           + et1 * al1 * s(th0) * s(be0) * s(g0) * s(d1 - d3))
-    sign = 1.0 if bx >= 0 else -1.0
-    return float(-sign * bz / np.hypot(bx, by))
+    return -np.sign(bx) * bz / np.hypot(bx, by)
 
 
-def _a2_delta1(x: dict[str, float], chi: float) -> float | None:
-    """delta1 from eq A2, on the branch nearest to delta3; None if A2 has no solution."""
+def _rules_at_swivel(request: FigureRequest, l1: float, l2: float,
+                     mean_swivel: float) -> tuple[dict[str, float], float]:
+    """Rules 1-4 for one mean swivel angle; returns the parameters and the A3 miss."""
+    import armposture
+
+    elbow_b = armposture.elbow_position(np.zeros(3), request.centre, mean_swivel, l1, l2)
+    th0, et0, be0, al0 = (float(v) for v in angles_from_positions(
+        st_from_base(elbow_b, request.side), st_from_base(request.centre, request.side)))
+    amp = request.size / l1  # a first guess of the modulation [rad]
+    x = {"theta0": th0, "eta0": et0, "beta0": be0, "alpha0": al0, "theta1": amp,
+         "eta1": amp, "beta1": amp, "alpha1": amp,
+         "delta3": (request.slant + np.pi) % (2 * np.pi)}
+    x["delta1"] = x["delta3"]  # yaws in phase: the frontal plane
+    ratios = np.geomspace(0.05, 20.0, 120)
+    miss = np.inf
+    for _ in range(3):  # A2 and A3 depend on each other weakly: a few sweeps
+        _a2_apply(x, request.azimuth)
+        vals = _a3_tan_psi(dict(x, theta1=amp / np.sqrt(ratios), beta1=amp * np.sqrt(ratios)))
+        err = np.abs(np.arctan(vals) - request.elevation)
+        k = int(np.argmin(err))
+        miss = float(err[k])
+        x["theta1"], x["beta1"] = amp / np.sqrt(ratios[k]), amp * np.sqrt(ratios[k])
+    return x, miss
+
+
+def _a2_apply(x: dict[str, float], chi: float) -> None:
+    """Rule 3: delta1 (and, where A2 needs it, eta1) from eq A2, in place."""
     v = x["alpha1"] * np.sin(x["beta0"]) * np.sin(x["delta3"])
     den = np.sin(x["eta0"] - chi)
-    if abs(den) < 1e-9:
-        return None
-    u = v * np.sin(chi - x["alpha0"]) / den
+    if abs(den) < 1e-9 or abs(v) < 1e-12:
+        return
+    u = v * np.sin(chi - x["alpha0"]) / den  # = eta1 sin(theta0) sin(delta1)
     sd1 = u / (x["eta1"] * np.sin(x["theta0"]))
-    if abs(sd1) > 1.0:
-        return None
+    if abs(sd1) > 1.0:  # A2 asks for more arm yaw than eta1 gives: raise eta1
+        x["eta1"] = abs(u) / np.sin(x["theta0"])
+        sd1 = float(np.sign(sd1))
     cands = [np.arcsin(sd1), np.pi - np.arcsin(sd1)]
-    return float(min(cands, key=lambda d: abs(_wrap(d - x["delta3"]))))
+    x["delta1"] = float(min(cands, key=lambda d: abs(_wrap(d - x["delta3"])))) % (2 * np.pi)
 
 
 def rule_parameters(
@@ -230,9 +255,11 @@ def rule_parameters(
         request: the figure.
         upper_arm_length: l1 [m].
         forearm_length: l2 [m].
-        mean_swivel: swivel angle of the mean posture [rad] (the redundancy the rules
-            leave open); default -0.5 rad for the right arm (elbow raised laterally by
-            about 29 degrees), +0.5 for the left.
+        mean_swivel: swivel angle of the mean posture [rad]. None lets rule 4 choose
+            it: the Appendix regulates the planar elevation through ``theta0`` and
+            ``beta0`` as well as the amplitudes, and at a fixed centre ``theta0`` and
+            ``beta0`` move together with the swivel angle; the mean swivel whose eq A3
+            comes closest to the request is kept (ties to -0.5 rad, right arm).
 
     Returns:
         The parameters, ``delta2 = pi``.
@@ -240,32 +267,17 @@ def rule_parameters(
     Raises:
         UnreachableError: the centre is out of reach.
     """
-    import armposture
-
     l1, l2 = float(upper_arm_length), float(forearm_length)
+    sign = -1.0 if request.side == "right" else 1.0
     if mean_swivel is None:
-        mean_swivel = -0.5 if request.side == "right" else 0.5
-    elbow_b = armposture.elbow_position(np.zeros(3), request.centre, mean_swivel, l1, l2)
-    th0, et0, be0, al0 = (float(v) for v in angles_from_positions(
-        st_from_base(elbow_b, request.side), st_from_base(request.centre, request.side)))
-    amp = request.size / l1  # a first guess of the modulation [rad]
-    x = {"theta0": th0, "eta0": et0, "beta0": be0, "alpha0": al0, "theta1": amp,
-         "eta1": amp, "beta1": amp, "alpha1": amp,
-         "delta3": _wrap(request.slant + np.pi) % (2 * np.pi)}
-    x["delta1"] = x["delta3"]  # yaws in phase: the frontal plane
-    target = np.tan(request.elevation)
-    for _ in range(3):  # A2 and A3 depend on each other weakly: a few sweeps
-        d1 = _a2_delta1(x, request.azimuth)
-        if d1 is not None:
-            x["delta1"] = d1 % (2 * np.pi)
-        ratios = np.geomspace(0.05, 20.0, 120)
-        vals = []
-        for r in ratios:
-            y = dict(x, theta1=amp / np.sqrt(r), beta1=amp * np.sqrt(r))
-            vals.append(_a3_tan_psi(y))
-        best = ratios[int(np.argmin(np.abs(np.array(vals) - target)))]
-        x["theta1"], x["beta1"] = amp / np.sqrt(best), amp * np.sqrt(best)
-    # size: scale the amplitudes so that the in-plane fundamentals have the size
+        grid = sign * np.linspace(-0.4, 1.6, 21)
+        grid = grid[np.argsort(np.abs(grid - sign * 0.5))]  # the default first
+        cands = [_rules_at_swivel(request, l1, l2, float(phi)) for phi in grid]
+        close = [c for c in cands if c[1] < np.deg2rad(0.5)]
+        x = close[0][0] if close else min(cands, key=lambda c: c[1])[0]
+    else:
+        x, _ = _rules_at_swivel(request, l1, l2, float(mean_swivel))
+    # rule 5, size: scale the amplitudes so that the in-plane fundamentals have the size
     vec = np.array([x[n] for n in _FREE])
     for _ in range(3):
         res = _analyse(vec, l1, l2)
@@ -287,6 +299,11 @@ def solve_figure(
 ) -> FigureSolution:
     """Sinusoid parameters that draw the requested figure (rules, then refinement).
 
+    When ``mean_swivel`` is None the default mean posture is tried first; if the
+    refinement from it does not reach the request (a local minimum), the rules are
+    restarted from other mean swivel angles (the redundancy they leave open) and the
+    best solution is returned.
+
     Args:
         request: the figure.
         upper_arm_length: l1 [m].
@@ -298,6 +315,29 @@ def solve_figure(
     Returns:
         The solution with the errors of the rules and of the refinement.
     """
+    sign = -1.0 if request.side == "right" else 1.0
+    tries = [mean_swivel] if mean_swivel is not None else [
+        None, *(sign * v for v in (0.5, 1.0, 0.0, 1.5))]
+    best: FigureSolution | None = None
+    for phi in tries:
+        try:
+            sol = _solve_from(request, upper_arm_length, forearm_length, phi, regularisation,
+                              tolerance)
+        except DegenerateFitError:
+            continue
+        if best is None or (sol.converged, -sol.plane_error) > (best.converged,
+                                                                -best.plane_error):
+            best = sol
+        if best.converged:
+            break
+    if best is None:
+        raise DegenerateFitError("no mean posture gives a motion with a plane.")
+    return best
+
+
+def _solve_from(request: FigureRequest, upper_arm_length: float, forearm_length: float,
+                mean_swivel: float | None, regularisation: float,
+                tolerance: float) -> FigureSolution:
     from scipy.optimize import least_squares
 
     l1, l2 = float(upper_arm_length), float(forearm_length)
@@ -447,14 +487,32 @@ class InverseStudy:
     tables: dict[str, Path] = field(default_factory=dict)
 
 
-def _requests(quick: bool, side: Side) -> list[FigureRequest]:
+#: Centres of the requested figures, right arm, base frame [m] (x mirrored for the left).
+CENTRES: dict[str, tuple[float, float, float]] = {
+    "front": (0.05, 0.32, -0.12),
+    "high lateral": (0.25, 0.25, 0.20),
+    "across the body": (-0.25, 0.30, -0.05),
+    "near full reach": (0.05, 0.49, 0.0),
+    "out of reach": (0.05, 0.56, 0.0),
+}
+
+
+def _requests(quick: bool, side: Side) -> list[tuple[str, FigureRequest]]:
+    """The grid of requests: every plane at the front centre, fewer at the others."""
+    sx = 1.0 if side == "right" else -1.0
+    out = []
     chis = (-30.0, 0.0, 30.0) if quick else (-60.0, -30.0, 0.0, 30.0, 60.0)
     psis = (-30.0, 0.0, 30.0, 60.0) if quick else (-75.0, -60.0, -45.0, -30.0, -15.0, 0.0,
                                                      15.0, 30.0, 45.0, 60.0, 75.0)
-    slants = (-90.0,)
-    centre = np.array([0.05 if side == "right" else -0.05, 0.32, -0.12])
-    return [FigureRequest(np.deg2rad(c), np.deg2rad(p), np.deg2rad(s), 0.05, centre, side)
-            for c in chis for p in psis for s in slants]
+    for name, c in CENTRES.items():
+        if name != "front":
+            if quick:
+                continue
+            chis, psis = (-30.0, 0.0, 30.0), (-30.0, 0.0, 60.0)
+        centre = np.array([sx * c[0], c[1], c[2]])
+        out += [(name, FigureRequest(np.deg2rad(a), np.deg2rad(p), -np.pi / 2, 0.05, centre,
+                                     side)) for a in chis for p in psis]
+    return out
 
 
 def run_inverse_study(out_dir: Path, *, quick: bool = False, side: Side = "right",
@@ -483,9 +541,11 @@ def run_inverse_study(out_dir: Path, *, quick: bool = False, side: Side = "right
     say(f"drawing: inverse for {len(reqs)} requested figures")
     rows: list[dict[str, Any]] = []
     t = np.linspace(0.0, 1.0, 50, endpoint=False)
-    for req in reqs:
+    for centre_name, req in reqs:
         row: dict[str, Any] = {
-            "azimuth_deg": np.rad2deg(req.azimuth), "elevation_deg": np.rad2deg(req.elevation),
+            "centre": centre_name, "centre_x_m": req.centre[0], "centre_y_m": req.centre[1],
+            "centre_z_m": req.centre[2], "azimuth_deg": np.rad2deg(req.azimuth),
+            "elevation_deg": np.rad2deg(req.elevation),
             "slant_deg": np.rad2deg(req.slant), "size_m": req.size}
         try:
             s = solve_figure(req, l1, l2)
@@ -500,6 +560,7 @@ def run_inverse_study(out_dir: Path, *, quick: bool = False, side: Side = "right
             rules_elevation_deg=np.rad2deg(s.rules_achieved[1]),
             rules_slant_deg=np.rad2deg(s.rules_achieved[2]),
             rules_plane_error_deg=np.rad2deg(s.rules_plane_error),
+            rules_slant_error_deg=abs(np.rad2deg(_wrap(s.rules_achieved[2] - req.slant))),
             azimuth_achieved_deg=np.rad2deg(s.achieved[0]),
             elevation_achieved_deg=np.rad2deg(s.achieved[1]),
             plane_error_deg=np.rad2deg(s.plane_error), slant_error_deg=np.rad2deg(s.slant_error),
@@ -518,20 +579,29 @@ def run_inverse_study(out_dir: Path, *, quick: bool = False, side: Side = "right
     def sel(cond: Any, key: str) -> np.ndarray:
         return np.array([r[key] for r in rows if key in r and cond(r)], float)
 
-    low = lambda r: abs(r["elevation_deg"]) < 45.0  # noqa: E731
-    high = lambda r: abs(r["elevation_deg"]) >= 45.0  # noqa: E731
+    def low(r: dict[str, Any]) -> bool:
+        return abs(r["elevation_deg"]) < 45.0 and r["centre"] != "out of reach"
+
+    def high(r: dict[str, Any]) -> bool:
+        return abs(r["elevation_deg"]) >= 45.0 and r["centre"] != "out of reach"
     m = {
         "inverse_requests": float(len(rows)),
         "inverse_max_plane_error_low_deg": float(np.max(sel(low, "plane_error_deg"))),
         "inverse_max_rules_plane_error_low_deg": float(np.max(sel(low, "rules_plane_error_deg"))),
         "inverse_median_rules_plane_error_low_deg": float(np.median(sel(low,
                                                           "rules_plane_error_deg"))),
+        "inverse_median_rules_slant_error_low_deg": float(np.median(sel(low,
+                                                          "rules_slant_error_deg"))),
         "inverse_failed_low": float(sum(1 for r in rows if low(r) and r["status"] != "ok")),
         "inverse_failed_high": float(sum(1 for r in rows if high(r) and r["status"] != "ok")),
         "inverse_rules_within_5deg_low": float(np.mean(sel(low, "rules_plane_error_deg") < 5)),
         "inverse_rules_within_5deg_high": float(np.mean(sel(high, "rules_plane_error_deg") < 5)),
         "inverse_requests_with_limit_rejections": float(np.sum(sel(lambda r: True,
                                                         "rejected_by_limits") > 0)),
+        "inverse_out_of_reach_failed": float(sum(1 for r in rows if r["centre"] == "out of reach"
+                                                 and r["status"] != "ok")),
+        "inverse_out_of_reach_requests": float(sum(1 for r in rows
+                                                   if r["centre"] == "out of reach")),
     }
     atomic = out_dir / "drawing_inverse.json"
     from ..io_utils import atomic_write_text
@@ -545,9 +615,79 @@ def run_inverse_study(out_dir: Path, *, quick: bool = False, side: Side = "right
                    f"{m['inverse_median_rules_plane_error_low_deg']:.1f} / "
                    f"{m['inverse_max_rules_plane_error_low_deg']:.1f}", "(not in paper)", "deg",
                    "linear rules of Figs 6-7 and eqs A2-A3", "002"),
+        Comparison("inverse: slant error of the rules alone, |Psi| < 45 deg (median)",
+                   round(m["inverse_median_rules_slant_error_low_deg"], 1), "(not in paper)",
+                   "deg", "rule sigma = delta3 - 180 deg (frontal linearisation)", "002 Fig 7"),
+        Comparison("inverse: requests with postures outside the EXO-UL7 joint limits",
+                   f"{int(m['inverse_requests_with_limit_rejections'])} of "
+                   f"{int(m['inverse_requests'])}", "(not in paper)", "",
+                   f"{int(m['inverse_out_of_reach_failed'])} requests with the centre out of "
+                   "reach fail with UnreachableError", ""),
     ]
-    return InverseStudy(rows, m, comps, [], {"inverse: requested vs achieved planes": table,
-                                               "inverse summary (JSON)": atomic})
+    figures = [(plot_inverse(rows, out_dir / "drawing_inverse_planes.png"),
+                "Inverse: achieved against requested planar elevation and azimuth, by the "
+                "paper's rules alone and after refinement (delta2 = 180 deg kept).")]
+    example = FigureRequest(np.deg2rad(20.0), np.deg2rad(-20.0), np.deg2rad(-90.0), 0.05,
+                            reqs[0][1].centre, side)
+    sol = solve_figure(example, l1, l2)
+    jt = joint_trajectory(arm, sol.parameters, np.linspace(0.0, 1.2, 120, endpoint=False), 1.2,
+                          side)
+    figures.append((plot_joint_trajectory(jt, out_dir / "drawing_inverse_joints.png"),
+                    "Inverse: EXO-UL7 joint angles q1-q4 and swivel angle drawing a circle in "
+                    "the plane chi = 20, Psi = -20 deg (period 1.2 s)."))
+    joints = write_csv(out_dir / "drawing_inverse_joints.csv",
+                       ["time_s", *(f"q{i + 1}_rad" for i in range(jt.q.shape[1])),
+                        "swivel_rad", "within_limits"],
+                       [[float(t_), *map(float, q_), float(s_), bool(ok)] for t_, q_, s_, ok in
+                        zip(jt.time, jt.q, jt.swivel, jt.within_limits, strict=True)])
+    return InverseStudy(rows, m, comps, figures, {
+        "inverse: requested vs achieved planes": table, "inverse summary (JSON)": atomic,
+        "inverse: example EXO-UL7 joint trajectory": joints})
 
 
-_ = fields  # keep the import for dataclass introspection in tests
+def plot_inverse(rows: list[dict[str, Any]], path: Path) -> Path:
+    """Achieved against requested elevation and azimuth (rules and refined); PNG."""
+    from .study import _pyplot, _save_png
+
+    plt = _pyplot()
+    ok = [r for r in rows if "rules_elevation_deg" in r]
+    fig, axes = plt.subplots(1, 2, figsize=(10, 4.2))
+    for ax, key, ach in ((axes[0], "elevation_deg", "elevation_achieved_deg"),
+                         (axes[1], "azimuth_deg", "azimuth_achieved_deg")):
+        req = np.array([r[key] for r in ok])
+        ax.plot(req, [r["rules_" + key] for r in ok], "o", mfc="none", label="rules alone")
+        ax.plot(req, [r[ach] for r in ok], "k.", label="refined")
+        lim = [-90, 90]
+        ax.plot(lim, lim, "k:", lw=0.8)
+        ax.set_xlabel(f"requested {key.replace('_deg', '')} [deg]")
+        ax.set_ylabel(f"achieved {key.replace('_deg', '')} [deg]")
+        ax.axvspan(-90, -45, color="0.9") if key == "elevation_deg" else None
+        ax.axvspan(45, 90, color="0.9") if key == "elevation_deg" else None
+    axes[0].legend(fontsize=8)
+    fig.suptitle("Inverse: the paper's rules (delta2 = 180 deg) and their refinement")
+    try:
+        return _save_png(fig, path)
+    finally:
+        plt.close(fig)
+
+
+def plot_joint_trajectory(jt: JointTrajectory, path: Path) -> Path:
+    """EXO-UL7 joint angles and swivel angle of a drawing motion; PNG."""
+    from .study import _pyplot, _save_png
+
+    plt = _pyplot()
+    fig, ax = plt.subplots(figsize=(6, 3.8))
+    for i in range(4):
+        ax.plot(jt.time, np.rad2deg(jt.q[:, i]), label=f"q{i + 1}")
+    ax.plot(jt.time, np.rad2deg(jt.swivel), "k--", label="swivel")
+    bad = ~jt.within_limits
+    if bad.any():
+        ax.plot(jt.time[bad], np.zeros(bad.sum()), "rx", label="outside limits")
+    ax.set_xlabel("time [s]")
+    ax.set_ylabel("angle [deg]")
+    ax.legend(fontsize=8, ncol=3)
+    try:
+        return _save_png(fig, path)
+    finally:
+        plt.close(fig)
+
