@@ -19,15 +19,21 @@ Closed form, as written here (two departures from the printed eq 99):
 * The plane through ``S``, ``W`` and ``P_m`` holds **two** elbow positions: along
   ``f'`` (on the far side of the shoulder-wrist axis from the target,
   ``"away_from_target"``) and its mirror (``"toward_target"``, ``phi + pi``). Eqs
-  95-97 fix the slope of ``u1`` in that plane but not its sign. Orienting ``u1``
-  toward the shoulder (``u1 . n < 0``, the hand retracting toward the body, the
-  hypothesis of the section) makes the signed projection of eq 98 largest at the
-  elbow along ``f'``, which is what eq 99 returns; this is the default. With the
-  absolute value ``|u1 . (P_m - W)|`` (``"max_abs_projection"``), the mirror elbow
-  wins exactly when ``(P_m - W) . n > 0``: the wrist inside the sphere whose
-  diameter is the shoulder-mouth segment (about 2 % of the reachable positions,
-  measured by ``experiments/criteria_mirror_fraction.py``). The choice is the
-  ``elbow`` argument, defaulting to ``criteria/criterion_one.toml``.
+  95-97 fix the slope of ``u1`` in the triangle's plane but not its sign (``x1``
+  is free in eq 95). Here ``u1`` is oriented so that its component orthogonal to
+  ``n`` points away from the elbow (``x2 > 0`` in the frame of Fig 5a, whose y
+  axis points away from the elbow when the paper's angle is in (0, 90 deg)).
+  Wherever the angle at the wrist between ``S - W`` and ``E - W`` is acute
+  (``||W - S||^2 > L1^2 - L2^2``, every posture inside the EXO-UL7 elbow limit)
+  this is also ``u1 . n < 0``: the hand retracting toward the body, the
+  hypothesis of the section. With it the signed projection of eq 98 is largest
+  exactly at the elbow along ``f'``, which is what eq 99 returns; this is the
+  default. With the absolute value ``|u1 . (P_m - W)|`` (``"max_abs_projection"``)
+  the mirror elbow wins exactly when ``(P_m - W) . n > 0`` (in the acute case): the
+  wrist inside the sphere whose diameter is the shoulder-mouth segment, about 2 %
+  of the reachable positions (measured by
+  ``experiments/criteria_mirror_fraction.py`` and a test). The choice is the
+  ``elbow`` argument; the parameter file's default is ``"away_from_target"``.
 
 The brute force :func:`criterion_one_brute_force` evaluates eq 98 on a grid of
 swivel angles with the ellipsoid from the Jacobian that Pinocchio computes on the
@@ -43,7 +49,14 @@ import numpy as np
 
 from .._validation import as_vectors
 from ..exceptions import InputError, SingularConfigurationError, UnreachableError
-from ..swivel import BATCH, DEFAULT_REFERENCE, _check_frame, _frame_kernel, _reference
+from ..swivel import (
+    BATCH,
+    DEFAULT_REFERENCE,
+    _check_frame,
+    _frame_kernel,
+    _reference,
+    swivel_frame,
+)
 from .config import ELBOW_CHOICES, JACOBIAN_CHOICES, load_criterion_one
 
 __all__ = [
@@ -86,7 +99,9 @@ def criterion_one(
             ``"max_abs_projection"``.
         upper_arm_length: ``L1`` [m]; with ``forearm_length``, wrists outside the
             reachable shell ``[|L1 - L2|, L1 + L2]`` raise. Without them no reach
-            check is made (the formula needs no segment lengths).
+            check is made (the formula needs no segment lengths), and
+            ``"max_abs_projection"`` assumes an acute angle at the wrist
+            (``||W - S||^2 > L1^2 - L2^2``).
         forearm_length: ``L2`` [m].
 
     Returns:
@@ -137,7 +152,10 @@ def criterion_one(
     if elbow == "toward_target":
         return np.arctan2(-fv, -fu)
     fn = gx * f.nx + gy * f.ny + gz * f.nz  # (W - P_m) . n < 0  <=>  (P_m - W) . n > 0
-    return np.where(fn < 0.0, np.arctan2(-fv, -fu), np.arctan2(fv, fu))
+    mirror = fn < 0.0
+    if upper_arm_length is not None:  # obtuse angle at the wrist: the rule flips
+        mirror = mirror ^ (f.d * f.d < upper_arm_length**2 - forearm_length**2)
+    return np.where(mirror, np.arctan2(-fv, -fu), np.arctan2(fv, fu))
 
 
 def _check_reach(d, l1, l2) -> None:
@@ -201,7 +219,8 @@ def manipulability_projection(
     Lemma 1, orthonormal axes); with ``"joint_rates"`` the raw joint-rate columns
     are used (the ellipsoid of ``sum(qdot_i^2) = 1`` for the EXO-UL7 gimbal, which
     is not isotropic). ``u1`` is the left singular vector of the largest singular
-    value, oriented toward the shoulder (``u1 . n < 0``).
+    value, oriented so that its component orthogonal to ``n`` points away from the
+    elbow (module docstring; ``u1 . n < 0`` wherever the angle at the wrist is acute).
 
     Args:
         arm: an :class:`armposture.Arm`.
@@ -225,7 +244,9 @@ def manipulability_projection(
         jv = np.column_stack([_skew(s - w), jv[:, 3]])
     u, _, _ = np.linalg.svd(jv)
     u1 = u[:, 0]
-    if u1 @ (w - s) > 0.0:
+    e = np.asarray(arm.joint_centres(np.asarray(q, dtype=float))[1]) - s
+    n = (w - s) / np.linalg.norm(w - s)
+    if u1 @ (e - (e @ n) * n) > 0.0:
         u1 = -u1
     return float(u1 @ (np.asarray(target, dtype=float) - w)), u1
 
@@ -268,10 +289,13 @@ def criterion_one_brute_force(
 ) -> BruteForceResult:
     """Criterion I by brute force: eq 98 maximised over a grid of swivel angles.
 
-    For each wrist position the grid ``-pi + k * resolution`` covers the whole
-    elbow circle. At each grid point the arm's joint angles come from
-    ``arm.inverse`` (wrist joints 0), the Jacobian from Pinocchio and the
-    objective from :func:`manipulability_projection`.
+    For each wrist position the grid ``-pi + k * 2 pi / N`` (``N`` the smallest
+    count with a step not above ``resolution``) covers the whole elbow circle. The
+    postures of the grid come from one ``arm.inverse`` call turned about the
+    shoulder-wrist axis (:class:`~armposture.criteria.swivel_fan.SwivelFan`), the
+    Jacobian of each from Pinocchio (``computeFrameJacobian`` of the ``wrist``
+    frame, ``LOCAL_WORLD_ALIGNED``), the major axis from a batched SVD, oriented
+    away from the elbow (see :func:`manipulability_projection`).
 
     Args:
         arm: an :class:`armposture.Arm` (its ``reference`` defines the swivel angle).
@@ -282,16 +306,22 @@ def criterion_one_brute_force(
             instead of the signed projection.
         jacobian: ``"shoulder_angular_velocity"`` or ``"joint_rates"``; default from
             ``criterion_one.toml``.
-        feasible_only: search only the swivel angles inside the joint limits
-            (``arm.feasible_swivel``); wrists with none raise ``JointLimitError``.
+        feasible_only: search only the grid angles whose posture is inside the
+            joint limits; wrists with none raise ``JointLimitError``.
 
     Returns:
         A :class:`BruteForceResult`.
 
     Raises:
         UnreachableError: a wrist out of reach.
-        JointLimitError: ``feasible_only`` and no feasible swivel angle.
+        SingularConfigurationError: the shoulder-wrist axis along the reference.
+        JointLimitError: ``feasible_only`` and no feasible grid angle.
     """
+    import pinocchio as pin
+
+    from ..exceptions import JointLimitError
+    from .swivel_fan import SwivelFan
+
     cfg = load_criterion_one() if resolution is None or jacobian is None else None
     resolution = float(cfg.resolution if resolution is None else resolution)
     jacobian = cfg.jacobian if jacobian is None else jacobian
@@ -307,30 +337,41 @@ def criterion_one_brute_force(
     flat_w = w.reshape(-1, 3)
     flat_m = m.reshape(-1, 3)
     values = np.full((flat_w.shape[0], n_grid), np.nan)
+    fan = SwivelFan(arm)
+    model, data = arm.model, arm.model.createData()
+    fid = model.getFrameId("wrist")
+    frame = pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
+    s = np.asarray(arm.shoulder, dtype=float)
+    q7 = np.zeros((n_grid, model.nq))
+    cos_grid, sin_grid = np.cos(grid), np.sin(grid)
+    jac = np.empty((n_grid, 3, 4))
     for i, (wi, mi) in enumerate(zip(flat_w, flat_m, strict=True)):
-        qs = np.asarray(arm.inverse(np.broadcast_to(wi, (n_grid, 3)), grid))
-        mask = np.ones(n_grid, dtype=bool)
+        try:
+            q_ref = np.asarray(arm.inverse(wi, 0.0, limits="ignore"), dtype=float)
+        except UnreachableError as exc:
+            raise UnreachableError(f"wrist {i}: {exc}") from None
+        q4, ok = fan.joint_angles(wi, q_ref, grid, float(arm.swivel(q_ref)))
+        if feasible_only and not ok.any():
+            raise JointLimitError(
+                f"no swivel angle inside the joint limits for wrist {wi.tolist()} (index {i})."
+            )
+        q7[:, :4] = q4
+        for k in range(n_grid):
+            jac[k] = pin.computeFrameJacobian(model, data, q7[k], fid, frame)[:3, :4]
+        r = wi - s
+        if jacobian == "shoulder_angular_velocity":
+            jac[:, :, :3] = _skew(-r)
+        u = np.linalg.svd(jac)[0][:, :, 0]
+        # elbow direction orthogonal to n: cos(phi) u + sin(phi) v (eq 73)
+        _, fu, fv = swivel_frame(s, wi, arm.reference)
+        away = np.sum(u * (cos_grid[:, None] * fu + sin_grid[:, None] * fv), axis=1)
+        u = np.where((away > 0.0)[:, None], -u, u)
+        val = u @ (mi - wi)
         if feasible_only:
-            mask = _in_intervals(grid, arm.feasible_swivel(wi))
-            if not mask.any():
-                from ..exceptions import JointLimitError
-
-                raise JointLimitError(
-                    f"no swivel angle inside the joint limits for wrist {wi.tolist()} (index {i})."
-                )
-        for k in np.flatnonzero(mask):
-            values[i, k] = manipulability_projection(arm, qs[k], mi, jacobian=jacobian)[0]
+            val = np.where(ok, val, np.nan)
+        values[i] = val
     objective = np.abs(values) if absolute else values
     best = np.nanargmax(objective, axis=1)
     swivel = grid[best].reshape(w.shape[:-1])
     value = objective[np.arange(len(best)), best].reshape(w.shape[:-1])
     return BruteForceResult(swivel, value, grid, values.reshape(w.shape[:-1] + (n_grid,)))
-
-
-def _in_intervals(grid: np.ndarray, intervals) -> np.ndarray:
-    """Mask of grid angles inside a list of ``(low, high)`` intervals [rad]."""
-    mask = np.zeros(grid.shape, dtype=bool)
-    for low, high in intervals:
-        mask |= (grid >= low) & (grid <= high)
-    return mask
-
