@@ -1,0 +1,77 @@
+"""The whole study (report section), the ``armposture wrist`` command and the experiments."""
+
+import importlib.util
+import json
+from pathlib import Path
+
+import pytest
+
+from armposture.cli import main
+from armposture.report import Section
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def test_report_section_quick(tmp_path, shared_data):
+    from armposture.wrist import report_section
+
+    sec = report_section(tmp_path, quick=True)
+    assert isinstance(sec, Section) and sec.key == "wrist"
+    for path, _caption in sec.figures:
+        assert path.is_file() and path.parent == tmp_path and path.stat().st_size > 1000
+    for path in sec.tables.values():
+        assert path.is_file()
+    res = json.loads((tmp_path / "wrist_results.json").read_text())
+    assert res["fick_C5"] == pytest.approx(-0.5, abs=1e-9)
+    assert res["helmholtz_C5"] == pytest.approx(0.5, abs=1e-9)
+    assert res["clock_game"]["MO"]["C5_mean"] > 0.3
+    for key in ("g_PS_error_pct", "b_PS_error_pct", "B_PS_error_pct"):
+        assert abs(res["identification"][key]) < 5
+    assert res["real_data"]["drill_missing"] == 106
+    names = {c.quantity for c in sec.comparisons}
+    assert "perceived inertia, K_P = 250" in names
+
+
+def test_cli_wrist_quick_tables(tmp_path, capsys):
+    code = main(["wrist", "-o", str(tmp_path), "--quick", "--no-figures", "--data",
+                 str(tmp_path / "absent")])
+    out = capsys.readouterr().out
+    assert code == 0
+    assert "Helmholtz C5 = +0.500000000000" in out
+    for name in ("wrist_table_I.csv", "wrist_identification.csv", "wrist_perceived_inertia.csv",
+                 "wrist_donders_clock_game.csv", "wrist_results.json"):
+        assert (tmp_path / name).is_file()
+    header = (tmp_path / "wrist_table_I.csv").read_text().splitlines()[0]
+    assert header.startswith("condition,peak_ps")
+    assert len((tmp_path / "wrist_table_I.csv").read_text().splitlines()) == 7
+
+
+def load(name):
+    spec = importlib.util.spec_from_file_location(name, ROOT / "experiments" / f"{name}.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+def test_experiment_gimbals(tmp_path):
+    out = load("wrist_gimbals_donders").main(["--quick", "-o", str(tmp_path)])
+    assert out["fick"]["coefficients"][4] == pytest.approx(-0.5, abs=1e-12)
+    assert out["round_trip_near_pi"] < 1e-12
+
+
+def test_experiment_clock_game(tmp_path):
+    out = load("wrist_clock_game").main(["--quick", "-o", str(tmp_path)])
+    c5 = [float(line.split(",")[2]) for line in out["sweep"][1:]]
+    assert c5[-1] > 0.4 and c5[-1] > c5[0]
+
+
+def test_experiment_force_control(tmp_path):
+    out = load("wrist_force_control").main(["--quick", "-o", str(tmp_path)])
+    assert out["identified"]["b_PS"] == pytest.approx(0.055, rel=0.05)
+    assert out["perceived_inertia_FC3"]["200Hz_delay1"] == pytest.approx(0.004, rel=0.07)
+
+
+def test_experiment_real_recordings(tmp_path, shared_data):
+    out = load("wrist_real_recordings").main(["--data", str(shared_data), "-o", str(tmp_path)])
+    assert out["drill_missing"] == 106
+    assert (tmp_path / "real_data.json").is_file()
