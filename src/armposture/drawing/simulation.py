@@ -109,9 +109,9 @@ class RandomRanges:
                     for k, (a, b) in bounds_deg.items()})
 
     def degrees(self) -> dict[str, tuple[float, float]]:
-        """The ranges in degrees (for tables)."""
-        return {k: (float(np.rad2deg(a)), float(np.rad2deg(b))) for k, (a, b) in
-                self.bounds.items()}
+        """The ranges in degrees (for tables), rounded to 1e-9 deg."""
+        return {k: (round(float(np.rad2deg(a)), 9), round(float(np.rad2deg(b)), 9))
+                for k, (a, b) in self.bounds.items()}
 
 
 def draw_parameters(ranges: RandomRanges, draws: int, seed: int) -> dict[str, np.ndarray]:
