@@ -117,3 +117,47 @@ def test_close_stops_the_server():
 def test_serve_false_starts_no_server():
     viewer = ArmViewer(arm_or_model(), serve=False)
     assert viewer.url is None and viewer.server_port is None
+
+
+def test_default_viewer_is_the_exo_ul7_and_gives_its_url():
+    with ArmViewer() as viewer:
+        assert viewer.url.startswith("http://127.0.0.1:") and viewer.url.endswith("/static/")
+        assert viewer.frames == ("shoulder", "elbow", "wrist", "hand")
+        assert viewer.model.nq == 7
+
+
+def test_server_exits_when_its_owner_is_killed(tmp_path):
+    import os
+    import signal
+    import sys
+    import time
+
+    if not os.path.isdir("/proc"):
+        pytest.skip("needs /proc to see whether the server process is alive")
+    code = ("from armposture.viz._server import LoopbackServer\n"
+            "s = LoopbackServer()\nprint(s.pid, s.web_port, flush=True)\n"
+            "import time; time.sleep(60)\n")
+    owner = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, text=True)
+    try:
+        pid, port = map(int, owner.stdout.readline().split())
+        assert _connects("127.0.0.1", port)
+    finally:
+        os.kill(owner.pid, signal.SIGKILL)
+        owner.wait()
+    deadline = time.monotonic() + 10
+    while time.monotonic() < deadline and _connects("127.0.0.1", port):
+        time.sleep(0.1)
+    assert not _connects("127.0.0.1", port), "orphaned server still listening"
+    deadline = time.monotonic() + 5
+    while time.monotonic() < deadline and _alive(pid):
+        time.sleep(0.1)
+    assert not _alive(pid), "orphaned server process still running"
+
+
+def _alive(pid: int) -> bool:
+    """Running (a zombie waiting for its new parent to reap it has exited)."""
+    try:
+        with open(f"/proc/{pid}/stat", encoding="utf-8") as handle:
+            return handle.read().rsplit(")", 1)[1].split()[0] != "Z"
+    except FileNotFoundError:
+        return False

@@ -151,13 +151,27 @@ def _make_bridge(host: str = LOOPBACK):
 
 
 def main() -> None:
-    """Serve until terminated (SIGTERM's default action ends it); print the addresses first."""
+    """Serve until terminated or orphaned; print the two addresses first.
+
+    SIGTERM's default action ends the process; if the process that started the server
+    dies without stopping it (killed), the server notices within half a second that
+    its parent changed and exits.
+    """
     import asyncio
 
+    import tornado.ioloop
+
     asyncio.set_event_loop(asyncio.new_event_loop())
+    parent = os.getppid()
     bridge = _make_bridge()
     print(f"zmq_url={bridge.zmq_url}", flush=True)
     print(f"web_url={bridge.web_url}", flush=True)
+
+    def stop_when_orphaned() -> None:  # the viewer's process died without closing us
+        if os.getppid() != parent:
+            bridge.ioloop.stop()
+
+    tornado.ioloop.PeriodicCallback(stop_when_orphaned, 500).start()
     with contextlib.suppress(KeyboardInterrupt):
         bridge.run()
 
