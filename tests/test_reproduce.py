@@ -119,8 +119,9 @@ def test_interrupted_rerun_keeps_the_previous_report(tmp_path):
     assert "default size" in (out / "index.html").read_text(encoding="utf-8")
 
 
-def test_a_killed_run_leaves_no_index(tmp_path):
-    """SIGKILL cannot be cleaned up after: the hidden build folder then has no index.html."""
+@pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGKILL], ids=["ctrl-c", "kill"])
+def test_a_signalled_run_leaves_no_report(tmp_path, sig):
+    """Ctrl-C removes the build; SIGKILL cannot be cleaned up after, but leaves no index."""
     script = tmp_path / "slow.py"
     script.write_text(textwrap.dedent(f"""
         import time, sys
@@ -143,12 +144,19 @@ def test_a_killed_run_leaves_no_index(tmp_path):
         else:
             pytest.fail("the slow study never started")
     finally:
-        os.kill(proc.pid, signal.SIGKILL)
-        proc.wait()
+        os.kill(proc.pid, sig)
+        try:
+            proc.wait(timeout=20)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+            proc.wait()
     assert not (tmp_path / "report").exists()
     builds = list(tmp_path.glob(".report.building-*"))
-    assert len(builds) == 1 and (builds[0] / "good" / "curve.png").exists()
-    assert not (builds[0] / "index.html").exists()
+    if sig == signal.SIGINT:
+        assert proc.returncode != 0 and builds == []
+    else:
+        assert len(builds) == 1 and (builds[0] / "good" / "curve.png").exists()
+        assert not (builds[0] / "index.html").exists()
 
 
 def test_refuses_to_overwrite_a_folder_that_is_not_a_report(tmp_path):
