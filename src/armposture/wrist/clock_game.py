@@ -199,11 +199,17 @@ PAPER_LIKE_SUBJECTS: tuple[SimulatedSubject, ...] = (
 
 
 def _ps_angle(t: np.ndarray, n: np.ndarray) -> np.ndarray:
-    R = matrix_from_rotvec(rotvec_with_torsion(n, t))
-    return np.arctan2(-R[..., 1, 2], R[..., 2, 2])
+    """PS angle of eq 10 for ``r = rotvec_with_torsion(n, t)``, in closed form.
+
+    With ``R`` from ``r`` (unit quaternion ``w = 1/sqrt(1+|r|^2)``, ``v = w r``),
+    ``q_PS = atan2(-R12, R22) = atan2(2 (r_x - r_y r_z), 1 - r_x^2 - r_y^2 + r_z^2)``.
+    """
+    r = rotvec_with_torsion(n, t)
+    rx, ry, rz = r[..., 0], r[..., 1], r[..., 2]
+    return np.arctan2(2.0 * (rx - ry * rz), 1.0 - rx * rx - ry * ry + rz * rz)
 
 
-def loaded_torsion(n, t_pref, stiffness_ratio: float, *, iterations: int = 12) -> np.ndarray:
+def loaded_torsion(n, t_pref, stiffness_ratio: float, *, iterations: int = 8) -> np.ndarray:
     """Torsion chosen under the loading model: argmin of ``J(psi)`` (module docstring).
 
     Args:

@@ -270,7 +270,8 @@ def run_study(
 
     # 5. Table I.
     _note(progress, "wrist: Table I (MO, GC, FC1-FC4)")
-    rows = torque_table(np.random.default_rng([seed, 300]), n_pairs=1 if quick else 3)
+    rows = torque_table(np.random.default_rng([seed, 300]), n_pairs=1 if quick else 3,
+                        n_targets=4 if quick else 8)
     t_rows = []
     for r in rows:
         p = PAPER_TABLE_I[r.condition]

@@ -105,6 +105,7 @@ def clock_task_plan(
     robot: PSAxisParameters = PAPER_PS_AXIS,
     estimates: PSAxisParameters = PAPER_PS_AXIS,
     rate: float = 200.0,
+    n_targets: int = 8,
 ) -> np.ndarray:
     """PS trajectory of one clock-game trial of a subject under a condition [rad].
 
@@ -115,11 +116,12 @@ def clock_task_plan(
         robot: true PS dynamics.
         estimates: controller's estimates.
         rate: sampling rate [Hz].
+        n_targets: peripheral targets (8; fewer for quick runs).
 
     Returns:
         ``q_PS(t)``, shape ``(n,)``.
     """
-    game = ClockGame(rate=rate)
+    game = ClockGame(rate=rate, n_targets=n_targets)
     k_r = robot_torsional_stiffness(perceived_dynamics(condition, robot, estimates), game)
     out = simulate_trials(subject, rng, robot_stiffness=k_r, n_trials=1, game=game)
     q = out["q_robot"][0, :, 0]
@@ -162,6 +164,7 @@ def torque_table(
     rate: float = 200.0,
     sensor_noise: float = 0.005,
     n_pairs: int = 3,
+    n_targets: int = 8,
     human: HumanImpedance | None = None,
 ) -> list[TorqueRow]:
     """Simulate both tasks for every subject and condition; Table I rows.
@@ -178,6 +181,7 @@ def torque_table(
         rate: control rate [Hz].
         sensor_noise: load-cell noise SD [N m].
         n_pairs: left-right pairs of the PS task.
+        n_targets: targets of the clock game (8; fewer for quick runs).
         human: the user's impedance.
 
     Returns:
@@ -197,8 +201,8 @@ def torque_table(
             sensor_noise=sensor_noise, rng=rng,
         )
         pk_ps, mn_ps = torque_statistics(sim.tau_sensed)
-        clock = [clock_task_plan(s, cond, rng, robot=robot, estimates=estimates, rate=rate)
-                 for s in subjects]
+        clock = [clock_task_plan(s, cond, rng, robot=robot, estimates=estimates, rate=rate,
+                                 n_targets=n_targets) for s in subjects]
         mc = max(len(c) for c in clock)
         clock = np.stack([np.pad(c, (0, mc - len(c))) for c in clock])
         sim3 = simulate_ps_axis(
