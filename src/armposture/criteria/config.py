@@ -94,13 +94,6 @@ def _number(data, path, key, *, low=-math.inf, high=math.inf, low_open=False) ->
     return value
 
 
-def _boolean(data, path, key) -> bool:
-    value = _get(data, path, key)
-    if not isinstance(value, bool):
-        raise ConfigError(f"{path}: key {key!r} must be true or false, got {value!r}.")
-    return value
-
-
 def _integer(data, path, key, *, low: int) -> int:
     value = _get(data, path, key)
     if isinstance(value, bool) or not isinstance(value, int) or value < low:
@@ -177,7 +170,7 @@ class CriterionTwoConfig:
         cutoff_hz: Butterworth cut-off frequency [Hz].
         order: Butterworth order.
         resolution: swivel grid step of the global search [rad].
-        refine: refine the best grid angle by one parabolic-interpolation step.
+        zoom_levels: local grids (each 4 times finer) refining the best grid angle.
         joints: 1-based joints whose work enters eq 103.
         locked_wrist: q5..q7 during reaching [rad].
         source: the file it was read from.
@@ -189,7 +182,7 @@ class CriterionTwoConfig:
     cutoff_hz: float
     order: int
     resolution: float
-    refine: bool
+    zoom_levels: int
     joints: tuple[int, ...]
     locked_wrist: tuple[float, float, float]
     source: str = ""
@@ -280,7 +273,7 @@ def load_criterion_two(path: Path | str | None = None) -> CriterionTwoConfig:
         order=_integer(data, path, "filter.order", low=1),
         resolution=_number(data, path, "search.resolution", low=0.0, high=math.pi / 4,
                            low_open=True),
-        refine=_boolean(data, path, "search.refine"),
+        zoom_levels=_integer(data, path, "search.zoom_levels", low=0),
         joints=tuple(int(j) for j in joints),
         locked_wrist=_vector(data, path, "dynamics.locked_wrist"),  # type: ignore[arg-type]
         source=str(path),

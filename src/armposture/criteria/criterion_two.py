@@ -16,9 +16,12 @@ gravity ``(0, 0, -9.81)`` on the anthropometric arm, wrist joints locked):
 The cost of the step is ``C = sum_i |W_i|`` over joints 1-4 (eq 103). At each step
 :func:`criterion_two` picks the swivel angle of the next wrist sample that
 minimises ``C``, searching the **whole** swivel circle on a grid (step
-``search.resolution`` of ``criteria/criterion_two.toml``, 2 degrees), every grid
-angle whose posture violates a joint limit excluded, then refining in the best
-grid cell by one parabolic-interpolation step (kept only if it lowers the cost).
+``search.resolution`` of ``criteria/criterion_two.toml``, 2 degrees) plus the
+previous angle itself, every candidate whose posture violates a joint limit
+excluded, then refining around the best angle
+by ``search.zoom_levels`` local grids (9 points, each four times finer than the
+last) and a final parabolic-interpolation step (each kept only if it lowers the
+cost).
 No local minimum can trap the search: the answer is the global minimum over the
 feasible set up to the grid step (a minimum narrower than a grid step can be
 missed). The postures are those of the inverse-kinematics branch continuous
@@ -229,13 +232,17 @@ def _unwrap_to(q: np.ndarray, ref: np.ndarray) -> np.ndarray:
     return ref + _wrap(q - ref)
 
 
-def _parabola_vertex(grid: np.ndarray, cost: np.ndarray, best: int) -> float | None:
-    """Vertex of the parabola through the best grid point and its two neighbours.
+def _parabola_vertex(
+    grid: np.ndarray, cost: np.ndarray, best: int, *, periodic: bool = True
+) -> float | None:
+    """Vertex of the parabola through the best point of a uniform grid and its neighbours.
 
-    The grid is periodic (the whole circle). Returns None when a neighbour is
-    infeasible or the three points are not convex.
+    Returns None when a neighbour is missing (an end of a non-periodic grid) or
+    infeasible, or when the three points are not convex.
     """
     n = grid.size
+    if not periodic and not (0 < best < n - 1):
+        return None
     lo, hi = cost[(best - 1) % n], cost[(best + 1) % n]
     mid = cost[best]
     if not (np.isfinite(lo) and np.isfinite(hi)):
@@ -243,12 +250,15 @@ def _parabola_vertex(grid: np.ndarray, cost: np.ndarray, best: int) -> float | N
     curvature = lo - 2.0 * mid + hi
     if curvature <= 0.0:
         return None
-    h = 2.0 * math.pi / n
+    h = float(grid[1] - grid[0])
     return float(grid[best] + 0.5 * h * (lo - hi) / curvature)
 
 
 class _Stepper:
     """One greedy step of Criterion II, with the model data and buffers reused."""
+
+    #: Zoom factor: each zoom level has 2 * ZOOM + 1 points spaced 1/ZOOM of the last.
+    ZOOM = 4
 
     def __init__(self, arm: Any, config: CriterionTwoConfig) -> None:
         self.arm = arm
@@ -270,9 +280,9 @@ class _Stepper:
         q = np.asarray(q, dtype=float)[:4]
         return q_prev + _wrap(q - q_prev)
 
-    def evaluate(self, wrist, q_ref, phi_ref, swivels, q_prev, qd_prev, tau_prev, dt):
+    def evaluate(self, context, swivels, q_prev, qd_prev, tau_prev, dt):
         """Cost (inf outside the limits), q, qd, qdd, tau for candidates ``(N,)``."""
-        q, ok = self.fan.joint_angles(wrist, q_ref, swivels, phi_ref)
+        q, ok = self.fan.angles(context, swivels)
         qd = (q - q_prev) / dt
         qdd = (qd - qd_prev) / dt
         tau = np.zeros((q.shape[0], len(self.sel)))
@@ -284,8 +294,11 @@ class _Stepper:
     def step(self, wrist, phi_prev, q_prev, qd_prev, tau_prev, dt, index: int):
         """Best swivel angle of the next sample and its state."""
         q_ref = self.reference(wrist, phi_prev, q_prev, index)
+        ctx = self.fan.prepare(wrist, q_ref, phi_prev)
         args = (q_prev, qd_prev, tau_prev, dt)
-        cost, q, qd, qdd, tau = self.evaluate(wrist, q_ref, phi_prev, self.grid, *args)
+        # the grid plus the previous angle itself (keeping the posture is a candidate)
+        candidates = np.append(self.grid, phi_prev)
+        cost, q, qd, qdd, tau = self.evaluate(ctx, candidates, *args)
         best = int(np.argmin(cost))
         if not np.isfinite(cost[best]):
             raise JointLimitError(
@@ -293,13 +306,23 @@ class _Stepper:
                 "inside the joint limits (searched the whole circle in steps of "
                 f"{math.degrees(self.step_size):.3g} deg)."
             )
-        phi, out = float(self.grid[best]), (cost[best], q[best], qd[best], qdd[best], tau[best])
-        if self.config.refine:
-            x = _parabola_vertex(self.grid, cost, best)
+        phi = float(candidates[best])
+        out = (cost[best], q[best], qd[best], qdd[best], tau[best])
+        spacing = self.step_size
+        for _ in range(self.config.zoom_levels):
+            # 2 * ZOOM + 1 points over +-1 spacing around the best so far
+            spacing /= self.ZOOM
+            local = phi + spacing * np.arange(-self.ZOOM, self.ZOOM + 1)
+            c, q, qd, qdd, tau = self.evaluate(ctx, local, *args)
+            k = int(np.argmin(c))
+            if c[k] < out[0]:
+                phi, out = float(local[k]), (c[k], q[k], qd[k], qdd[k], tau[k])
+        if self.config.zoom_levels:
+            x = _parabola_vertex(local, c, k, periodic=False)
             if x is not None:
-                c, q, qd, qdd, tau = self.evaluate(wrist, q_ref, phi_prev, np.array([x]), *args)
-                if c[0] < out[0]:
-                    phi, out = x, (c[0], q[0], qd[0], qdd[0], tau[0])
+                c1, q1, qd1, qdd1, tau1 = self.evaluate(ctx, np.array([x]), *args)
+                if c1[0] < out[0]:
+                    phi, out = x, (c1[0], q1[0], qd1[0], qdd1[0], tau1[0])
         return float(_wrap(phi)), *out
 
 

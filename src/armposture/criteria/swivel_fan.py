@@ -170,8 +170,15 @@ class SwivelFan:
             ``(q (N, 4), within_limits (N,))``; angles unwrapped to lie within pi of
             ``q_ref`` and flagged against the joint limits (modulo 2 pi).
         """
+        return self.angles(self.prepare(wrist, q_ref, phi_ref), swivels)
+
+    def prepare(self, wrist: np.ndarray, q_ref: np.ndarray, phi_ref: float | None = None):
+        """The per-wrist part of :meth:`joint_angles`, to reuse for several candidate sets.
+
+        Returns:
+            An opaque context for :meth:`angles`.
+        """
         q_ref = np.asarray(q_ref, dtype=float)
-        swivels = np.atleast_1d(np.asarray(swivels, dtype=float))
         if phi_ref is None:
             phi_ref = float(self.arm.swivel(q_ref))
         n = np.asarray(wrist, dtype=float) - self.shoulder
@@ -180,12 +187,17 @@ class SwivelFan:
         p1t = self.P[0].T
         ca = p1t @ (r_ref @ self.a[2])
         cp = p1t @ (r_ref @ self._p3)
-        n1 = p1t @ n
+        return (q_ref, float(phi_ref), p1t @ n, ca, cp, self._root_of(q_ref, ca))
+
+    def angles(self, context, swivels: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """:meth:`joint_angles` for a context of :meth:`prepare`."""
+        q_ref, phi_ref, n1, ca, cp, root = context
+        swivels = np.atleast_1d(np.asarray(swivels, dtype=float))
         delta = swivels - phi_ref
         cd, sd = np.cos(delta), np.sin(delta)
         c = _turn_const(n1, ca, cd, sd)
         x = _turn_const(n1, cp, cd, sd)
-        q1, q2, q3 = self._decompose(*c, *x, self._root_of(q_ref, ca))
+        q1, q2, q3 = self._decompose(*c, *x, root)
         q = np.empty((swivels.size, 4))
         q[:, 0], q[:, 1], q[:, 2], q[:, 3] = q1, q2, q3, q_ref[3]
         q[:, :3] = q_ref[:3] + np.remainder(q[:, :3] - q_ref[:3] + math.pi, 2.0 * math.pi) - math.pi
