@@ -40,9 +40,10 @@ pre.error { background: #fff5f5; border: 1px solid #f3c4c4; padding: 0.6em; over
   font-size: 12px; }
 iframe.scene { width: 100%; height: 520px; border: 1px solid #ccc; }
 .toc a { margin-right: 1em; }
+details.table { margin: 0.3em 0; }
 """
 
-_MAX_TABLE_ROWS = 12
+_MAX_TABLE_ROWS = 10
 
 
 def format_value(value: Any) -> str:
@@ -128,7 +129,7 @@ def _json_preview(path: Path, rel: Path) -> str:
     lines = text.splitlines()
     more = f"\n... {len(lines) - 40} more lines" if len(lines) > 40 else ""
     shown = _esc("\n".join(lines[:40]) + more)
-    return f"<details><summary>show</summary><pre>{shown}</pre></details>"
+    return f"<pre>{shown}</pre>"
 
 
 def _table_preview(root: Path, rel: Path) -> str:
@@ -189,10 +190,13 @@ def _section_html(outcome, root: Path) -> str:
                     f"<figcaption>{_esc(caption)}</figcaption></figure>"
                 )
             parts.append("</div>")
+        if section.tables:
+            parts.append("<h3>Tables</h3>")
         for caption, rel in section.tables.items():
+            link = _esc(Path(rel).as_posix())
             parts.append(
-                f'<h3>{_esc(caption)}</h3><p class="meta"><a href="{_esc(Path(rel).as_posix())}">'
-                f"{_esc(Path(rel).as_posix())}</a></p>" + _table_preview(root, Path(rel))
+                f'<details class="table"><summary>{_esc(caption)}: <a href="{link}">{link}</a>'
+                "</summary>" + _table_preview(root, Path(rel)) + "</details>"
             )
         if section.metrics:
             rows = "".join(

@@ -327,7 +327,8 @@ def _run_study(key: str, target, build: Path, quick: bool, bar) -> StudyOutcome:
     study_dir.mkdir(parents=True, exist_ok=True)
 
     def progress(message: str) -> None:
-        bar.set_description(f"{key}: {message}"[:60])
+        text = message if message.startswith(f"{key}:") else f"{key}: {message}"
+        bar.set_description(text[:60])
         bar.refresh()
 
     try:
