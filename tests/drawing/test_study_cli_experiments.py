@@ -49,3 +49,11 @@ def test_cli_quick(tmp_path, capsys):
 def test_experiments_run_small(name, tmp_path):
     result = _load(name).main(["--quick", "-o", str(tmp_path)])
     assert result
+
+
+def test_docs_example_runs_and_prints_two_thirds(capsys):
+    text = (ROOT / "docs" / "drawing.md").read_text()
+    code = text.split("```python", 1)[1].split("```", 1)[0]
+    exec(compile(code, "docs/drawing.md", "exec"), {})
+    out = capsys.readouterr().out.strip().splitlines()
+    assert abs(float(out[-1]) - 2 / 3) < 1e-9

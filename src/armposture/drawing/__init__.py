@@ -16,6 +16,14 @@ from .angles import (
     wrist_from_angles,
 )
 from .fourier import Fundamental, fundamental
+from .inverse import (
+    FigureRequest,
+    FigureSolution,
+    JointTrajectory,
+    joint_trajectory,
+    rule_parameters,
+    solve_figure,
+)
 from .kinematics import (
     PowerLawFit,
     angular_velocity,
@@ -33,10 +41,14 @@ from .plane import (
 )
 from .simulation import PAPER_RANGES_DEG, RandomRanges, SimulationResult, simulate
 from .sinusoids import SinusoidParameters, orientation_angles, wrist_trajectory
+from .study import report_section, run_study
 
 __all__ = [
     "PAPER_RANGES_DEG",
+    "FigureRequest",
+    "FigureSolution",
     "Fundamental",
+    "JointTrajectory",
     "PlaneOfMotion",
     "PowerLawFit",
     "RandomRanges",
@@ -49,12 +61,17 @@ __all__ = [
     "elbow_from_angles",
     "fit_power_law",
     "fundamental",
+    "joint_trajectory",
     "normal_from_plane",
     "orientation_angles",
     "plane_from_normal",
     "plane_of_motion",
     "primed_from_st",
+    "report_section",
+    "rule_parameters",
+    "run_study",
     "simulate",
+    "solve_figure",
     "st_from_base",
     "tangential_velocity",
     "velocity_acceleration",
