@@ -15,6 +15,7 @@ Public API:
   :func:`load_combined`, :func:`criteria_dir`.
 """
 
+from .combined import WeightFit, combine, fit_weight, fit_weight_to_recording
 from .config import (
     CombinedConfig,
     CriterionOneConfig,
@@ -30,26 +31,59 @@ from .criterion_one import (
     criterion_one_brute_force,
     manipulability_projection,
 )
+from .criterion_two import (
+    CriterionTwoResult,
+    LockedWristDynamics,
+    criterion_two,
+    joint_work,
+    step_work,
+)
 from .filtering import SmoothedTrajectory, smooth_trajectory
+from .streaming import StreamSample, SwivelStream
+from .swivel_fan import SwivelFan
 from .symbolic_dynamics import SymbolicArm, check_against_pinocchio
 from .target import mouth_target, target_from_head_markers
+from .trajectory_optimum import TrajectoryOptimum, path_costs, trajectory_optimum
 
 __all__ = [
     "BruteForceResult",
     "CombinedConfig",
     "CriterionOneConfig",
     "CriterionTwoConfig",
+    "CriterionTwoResult",
+    "LockedWristDynamics",
     "SmoothedTrajectory",
+    "StreamSample",
+    "SwivelFan",
+    "SwivelStream",
     "SymbolicArm",
+    "TrajectoryOptimum",
+    "WeightFit",
     "check_against_pinocchio",
+    "combine",
     "criteria_dir",
     "criterion_one",
     "criterion_one_brute_force",
+    "criterion_two",
+    "fit_weight",
+    "fit_weight_to_recording",
+    "joint_work",
     "load_combined",
     "load_criterion_one",
     "load_criterion_two",
     "manipulability_projection",
     "mouth_target",
+    "path_costs",
+    "report_section",
     "smooth_trajectory",
+    "step_work",
     "target_from_head_markers",
+    "trajectory_optimum",
 ]
+
+
+def report_section(out_dir, *, quick: bool, progress=None):
+    """The criteria study for ``armposture reproduce`` (see :mod:`.study`)."""
+    from .study import report_section as _section
+
+    return _section(out_dir, quick=quick, progress=progress)

@@ -55,12 +55,16 @@ class StreamSample(NamedTuple):
         swivel: the swivel angle [rad].
         q: joint angles ``(7,)`` [rad] (wrist joints 0).
         clamped: True if the criterion's angle was moved to the nearest feasible one.
+        wrist: the wrist position the posture reaches ``(3,)`` [m]: the sample itself,
+            or the causally filtered sample for Criterion II and the combined
+            estimator with ``filter="butterworth"`` (it lags the input).
     """
 
     time: float
     swivel: float
     q: np.ndarray
     clamped: bool
+    wrist: np.ndarray
 
 
 class SwivelStream:
@@ -241,7 +245,7 @@ class SwivelStream:
         if self.criterion == "one":
             q, phi, clamped = self._posture(w, self._criterion_one(w))
             self._time, self._q = t, q[:4]
-            return StreamSample(t, phi, q, clamped)
+            return StreamSample(t, phi, q, clamped, np.array(w))
         return self._update_dynamic(t, w)
 
     def _filtered(self, w) -> np.ndarray:
@@ -276,7 +280,7 @@ class SwivelStream:
             self._zi = self._zi_new
         self._time, self._q, self._qd, self._tau, self._phi_two = t, q4, qd, tau, phi_two
         if self.criterion == "two":
-            return StreamSample(t, float(phi_two), self._full(q4), clamped)
+            return StreamSample(t, float(phi_two), self._full(q4), clamped, wf)
         phi = float(combine(self._criterion_one(tuple(wf)), phi_two, self.weight))
         q, phi, c2 = self._posture(tuple(wf), phi)
-        return StreamSample(t, phi, q, clamped or c2)
+        return StreamSample(t, phi, q, clamped or c2, wf)
