@@ -30,6 +30,11 @@ def test_report_section_quick(tmp_path, shared_data):
     assert res["real_data"]["drill_missing"] == 106
     names = {c.quantity for c in sec.comparisons}
     assert "perceived inertia, K_P = 250" in names
+    # docs/wrist.md shows the clock-game numbers, which --quick does not change.
+    doc = (ROOT / "docs" / "wrist.md").read_text()
+    for cond in ("hand-held", "MO", "GC", "FC3"):
+        assert f"| {res['clock_game'][cond]['C5_mean']:+.3f} |" in doc, cond
+    assert "106 of 720" in doc
 
 
 def test_cli_wrist_quick_tables(tmp_path, capsys):

@@ -36,8 +36,9 @@ from .identification import (
     simulate_backdriven_test,
 )
 from .inmotion3 import PAPER_PS_AXIS
+from .pointing import matrix_relative_to_primary, primary_from_samples
 from .recordings import hand_in_forearm_rotvecs, read_quaternion_csv
-from .rotations import rotvec_from_matrix, rotvec_from_quat_wxyz
+from .rotations import matrix_from_quat_wxyz, rotvec_from_matrix, rotvec_from_quat_wxyz
 from .torque_tables import PAPER_TABLE_I, torque_table
 
 __all__ = ["run_study", "report_section", "real_data_results", "default_data_dir"]
@@ -120,7 +121,17 @@ def real_data_results(data_dir: Path) -> dict:
                 sel = (tab.keys["Subject"] == subj) & (tab.keys["Joint"] == joint)
                 entry = {"joint": joint, "subject": int(subj), "n": int(sel.sum())}
                 try:
-                    r = rotvec_from_quat_wxyz(tab.quat_wxyz[sel])
+                    if sel.sum() <= 6:
+                        fit_donders(np.zeros((int(sel.sum()), 3)))  # raises, with the count
+                    # Reset to the primary position, here the mean posture of the
+                    # subject's joint (the data's own reference frame is kept as the
+                    # fixed frame): R_rel = R_p^T R.
+                    R = matrix_from_quat_wxyz(tab.quat_wxyz[sel])
+                    R_rel = matrix_relative_to_primary(R, primary_from_samples(R))
+                    r = rotvec_from_matrix(R_rel)
+                    entry["max_angle_as_given_deg"] = float(np.degrees(
+                        2 * np.arctan(np.linalg.norm(rotvec_from_quat_wxyz(tab.quat_wxyz[sel]),
+                                                     axis=1))).max())
                     fit = fit_donders(r)
                     entry.update(
                         coefficients=fit.coefficients.tolist(),
