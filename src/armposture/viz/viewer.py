@@ -104,15 +104,6 @@ def _homogeneous(rotation: np.ndarray, translation: np.ndarray) -> np.ndarray:
     return t
 
 
-def _plane_frame(normal: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Two unit vectors spanning the plane orthogonal to ``normal``."""
-    n = normal / np.linalg.norm(normal)
-    helper = np.array([1.0, 0.0, 0.0]) if abs(n[0]) < 0.9 else np.array([0.0, 1.0, 0.0])
-    a = np.cross(n, helper)
-    a /= np.linalg.norm(a)
-    return a, np.cross(n, a)
-
-
 class ArmViewer:
     """Meshcat view of one arm model in several postures at once.
 
@@ -329,7 +320,7 @@ class ArmViewer:
         label = node["label"]
         if first:
             label.set_object(
-                g.Mesh(_PlaneGeometry(0.16, 0.16), _text_material(st.label, st.colour))
+                g.Mesh(_PlaneGeometry(0.16, 0.16), _text_material(st.label))
             )
         # The label plane stands in the x-z plane (facing the viewer in front, -y).
         label.set_transform(_homogeneous(_FACING_FRONT, tip + self._label_offset(name)))
@@ -531,7 +522,7 @@ class ArmViewer:
         node = self._root["targets"][name]
         node["sphere"].set_object(g.Sphere(radius), g.MeshPhongMaterial(color=0xD62728))
         node["label"].set_object(g.Mesh(_PlaneGeometry(0.16, 0.16),
-                                        _text_material(name, 0xD62728)))
+                                        _text_material(name)))
         node["label"].set_transform(_homogeneous(_FACING_FRONT, np.array([0.0, 0.0, 0.06])))
         node.set_transform(_homogeneous(np.eye(3), p))
 
@@ -661,8 +652,6 @@ class _TeeWindow:
         if self.live is not None:
             self.live.send(command)
 
-    def get_scene(self) -> str:
-        return render_static_html(self.recorder.packed_commands())
 
 
 #: Rotation of a text plane (normal +z, text up +y) so that it faces a viewer in
@@ -696,7 +685,8 @@ def _unit_circle(colour: int):
     return g.LineLoop(g.PointsGeometry(pts), g.LineBasicMaterial(color=colour))
 
 
-def _text_material(text: str, colour: int):
+def _text_material(text: str):
+    """A transparent material with ``text`` drawn in black (meshcat's ``_text`` texture)."""
     import meshcat.geometry as g
 
     texture = g.GenericTexture({"type": "_text", "text": text, "font_size": 56,
