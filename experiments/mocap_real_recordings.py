@@ -31,7 +31,9 @@ def main(argv: list[str] | None = None) -> dict:
     results = {}
     for name in args.samples:
         rec = read_c3d(datasets.fetch(name))
-        res = analyse_recording(rec, datasets.SAMPLES[name].marker_map,
+        static = read_c3d(datasets.fetch("wheelchair_static")) if name.startswith(
+            "wheelchair") else None
+        res = analyse_recording(rec, datasets.SAMPLES[name].marker_map, static=static,
                                 criterion_two=not (args.quick or args.no_criterion_two),
                                 max_frames=200 if args.quick else None)
         res.write(Path(args.out) / name)

@@ -31,6 +31,8 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--markers", default=None,
                    help="marker map preset for the recordings (default: guessed from the "
                         "marker names)")
+    p.add_argument("--static", default=None, metavar="FILE",
+                   help="static trial for trunk calibration (wheelchair marker set)")
     p.add_argument("--no-criterion-two", action="store_true",
                    help="skip Criterion II (slow: about a millisecond per sample)")
     p.set_defaults(func=run)
@@ -47,7 +49,7 @@ def run(args: argparse.Namespace) -> int:
         for path in args.recording:
             result = analyse_recording_file(
                 path, out / Path(path).stem, preset=args.markers, quick=args.quick,
-                criterion_two=not args.no_criterion_two,
+                criterion_two=not args.no_criterion_two, static=args.static,
             )
             print(result.text())
         print(f"armposture reaching: outputs in {out}")

@@ -7,7 +7,9 @@
    (:func:`armposture.mocap.gaps.fill_gaps`), longer gaps stay NaN and the frames
    they touch are counted and excluded from the statistics.
 2. **Joint centres** from the marker map, expressed in the arm's base frame (thorax
-   frame from markers when the map has one, else the declared lab axes).
+   frame from markers when the map has one; else the trunk from clusters calibrated
+   on a static trial when the map and a static trial allow it; else the declared lab
+   axes).
 3. **Segment lengths** (upper arm, forearm) and their constancy.
 4. **Measured swivel angle** per frame (:func:`armposture.swivel_angle`, reference
    ``(0, 0, -1)`` in the base frame).
@@ -18,8 +20,9 @@
    started from the measured swivel at the run's first frame, on an EXO-UL7 arm with
    the recording's mean upper-arm length and a forearm long enough to reach every
    measured wrist (the skin-marker "forearm" stretches; ``L2 = max(mean, max|W - S| -
-   L1 + 2 mm)``). Gravity is taken along ``-z`` of the base frame: with a thorax
-   frame, a leaning trunk tilts gravity in the model (noted in the report).
+   L1 + 10 mm)``, the margin for the smoothing filter's overshoot). Gravity is taken
+   along the lab vertical expressed in the base frame (the arm model's gravity is set
+   per run to its mean over the run, so a leaning trunk is accounted for).
 7. **Errors**: RMS and mean of ``estimate - measured`` (wrapped), p_TJ (slope of
    measured on estimated) over the recording and per movement cycle.
 8. **Consistency at repeated hand positions** for cyclic recordings (the push
@@ -374,6 +377,7 @@ def analyse_recording(
     criterion_two: bool = True,
     min_run: int = 20,
     max_frames: int | None = None,
+    static: Recording | None = None,
 ) -> RecordingAnalysis:
     """Swivel angles, criteria, errors and consistency of one recording.
 
@@ -386,6 +390,8 @@ def analyse_recording(
         criterion_two: run Criterion II (about a millisecond per frame).
         min_run: shortest run of finite frames given to Criterion II.
         max_frames: analyse only the first frames (quick runs).
+        static: static trial for maps that calibrate the trunk on it
+            (:class:`~armposture.mocap.joint_centres.StaticClusterTrunk`).
 
     Returns:
         The analysis (see :class:`RecordingAnalysis`).
@@ -405,7 +411,10 @@ def analyse_recording(
     notes: list[str] = []
     used = recording.select(list(mapping.required_markers()))
     filled, report = fill_gaps(used, max_gap_frames=int(round(max_gap_s * recording.rate)))
-    centres = joint_centres(filled, mapping)
+    if static is not None and mapping.trunk is not None:
+        static, _ = fill_gaps(static.select([n for n in mapping.trunk.markers()]),
+                              max_gap_frames=int(round(max_gap_s * static.rate)))
+    centres = joint_centres(filled, mapping, static=static)
     base = centres.in_base_frame()
     n = recording.n_frames
     segs = {
@@ -438,12 +447,14 @@ def analyse_recording(
     notes.append(f"Criterion I virtual target: {tsource}")
 
     if criterion_two:
-        two, msg = _criterion_two(w, meas, recording.rate, segs, body_mass, height, min_run)
+        from .axes import base_from_lab_matrix
+
+        up_lab = base_from_lab_matrix(mapping.lab_axes)[2]  # lab "up" in lab coordinates
+        gravity = -9.81 * np.einsum("fij,j->fi", centres.base_from_lab, up_lab)
+        two, msg = _criterion_two(w, meas, recording.rate, segs, body_mass, height, min_run,
+                                  gravity)
         swivel["criterion_two"] = two
         notes.extend(msg)
-        if centres.info.get("base_frame", "").startswith("thorax"):
-            notes.append("Criterion II assumes gravity along -z of the base frame; the base "
-                         "frame follows the thorax, so trunk lean tilts gravity in the model")
 
     # Frames where the shoulder-wrist axis is within 30 deg of the swivel reference
     # (arm hanging down): u of eq 68 is ill-conditioned there, for the measured angle
@@ -484,17 +495,23 @@ def analyse_recording(
     )
 
 
-def _criterion_two(w, meas, rate, segs, body_mass, height, min_run):
-    """Criterion II over the finite runs; returns (swivel, notes)."""
+def _criterion_two(w, meas, rate, segs, body_mass, height, min_run, gravity):
+    """Criterion II over the finite runs; returns (swivel, notes).
+
+    ``gravity`` is the lab gravity in the base frame per frame ``(n, 3)``: a trunk
+    that leans tilts it. The arm model's gravity is set, per run, to its mean over the
+    run (Pinocchio's ``model.gravity``; the run's spread is reported).
+    """
     from ..arm import load_exo_ul7
     from ..criteria.criterion_two import criterion_two
+    from ..reaching.estimators import feasible_start
 
     n = len(meas)
     out = np.full(n, np.nan)
     notes: list[str] = []
     l1 = segs["upper_arm"].mean
     reach = float(np.nanmax(np.linalg.norm(w, axis=1)))
-    l2 = max(segs["forearm"].mean, reach - l1 + 0.002)
+    l2 = max(segs["forearm"].mean, reach - l1 + 0.01)
     try:
         arm = load_exo_ul7("right", body_mass=body_mass, height=height,
                            upper_arm_length=l1, forearm_length=l2)
@@ -512,12 +529,19 @@ def _criterion_two(w, meas, rate, segs, body_mass, height, min_run):
     runs = finite_runs(ok & feasible, min_run)
     t = np.arange(n) / rate
     failed = 0
+    import pinocchio as pin
+
+    tilts, spreads = [], []
     for a, b in runs:
+        g = gravity[a:b]
+        g_mean = np.nanmean(g, axis=0)
+        g_mean = 9.81 * g_mean / np.linalg.norm(g_mean)
+        arm.model.gravity = pin.Motion(g_mean, np.zeros(3))
+        tilts.append(math.degrees(math.acos(np.clip(-g_mean[2] / 9.81, -1, 1))))
+        cosang = np.clip(g @ g_mean / (np.linalg.norm(g, axis=1) * 9.81), -1, 1)
+        spreads.append(float(np.degrees(np.nanmax(np.arccos(cosang)))))
         try:
-            fs = arm.feasible_swivel(w[a])
-            phi0 = float(meas[a])
-            if hasattr(fs, "nearest") and not bool(fs.contains(phi0)):
-                phi0 = float(fs.nearest(phi0))
+            phi0 = feasible_start(arm, t[a:b], w[a:b], float(meas[a]))
             res = criterion_two(arm, t[a:b], w[a:b], phi0)
             out[a:b] = res.swivel
         except ArmPostureError as exc:
@@ -528,12 +552,19 @@ def _criterion_two(w, meas, rate, segs, body_mass, height, min_run):
     notes.append(f"Criterion II: arm L1 = {1e3 * l1:.0f} mm, L2 = {1e3 * l2:.0f} mm, "
                  f"{len(runs) - failed} of {len(runs)} runs of finite frames, each started "
                  "from the measured swivel at its first frame")
+    if tilts:
+        notes.append(f"Criterion II gravity: the lab vertical in the base frame, mean over each "
+                     f"run; tilt from -z {np.median(tilts):.1f} deg (median over runs), largest "
+                     f"departure within a run from its mean {max(spreads):.1f} deg")
     return out, notes
 
 
 def analyse_recording_file(path, out_dir, *, preset: str | None = None, quick: bool = False,
-                           criterion_two: bool = True) -> RecordingAnalysis:
-    """Read a C3D, TRC or CSV file, analyse it and write the outputs to ``out_dir``."""
+                           criterion_two: bool = True, static=None) -> RecordingAnalysis:
+    """Read a C3D, TRC or CSV file, analyse it and write the outputs to ``out_dir``.
+
+    ``static`` is an optional static-trial file (same formats) for trunk calibration.
+    """
     from .c3d import read_c3d
     from .csv import read_marker_csv
     from .trc import read_trc
@@ -543,7 +574,13 @@ def analyse_recording_file(path, out_dir, *, preset: str | None = None, quick: b
     if suffix not in readers:
         raise InputError(f"unknown recording type {suffix!r} ({path}); use .c3d, .trc or .csv")
     rec = readers[suffix](path)
+    static_rec = None
+    if static is not None:
+        static_suffix = Path(static).suffix.lower()
+        if static_suffix not in readers:
+            raise InputError(f"unknown static trial type {static_suffix!r} ({static})")
+        static_rec = readers[static_suffix](static)
     result = analyse_recording(rec, preset, criterion_two=criterion_two,
-                               max_frames=200 if quick else None)
+                               max_frames=200 if quick else None, static=static_rec)
     result.write(out_dir)
     return result

@@ -41,12 +41,14 @@ __all__ = [
     "EpicondyleOffset",
     "FunctionalSphere",
     "ThoraxMarkers",
+    "StaticClusterTrunk",
     "ArmMarkerMap",
     "JointCentres",
     "PRESETS",
     "joint_centres",
     "fit_sphere_centre",
     "cluster_frames",
+    "static_trunk_rotation",
 ]
 
 
@@ -151,6 +153,31 @@ class ThoraxMarkers:
         return (self.ij, self.c7, self.px, self.t8)
 
 
+@dataclass(frozen=True)
+class StaticClusterTrunk:
+    """Trunk orientation from clusters calibrated on a static trial.
+
+    For recordings with no usable thorax markers: in the static trial the subject
+    sits upright with the base frame aligned with the declared lab axes; each
+    cluster's orientation is recorded there, and in the movement the trunk is
+    assumed to turn as the clusters do (the chordal mean of the clusters' rotations
+    from their static orientation, projected on SO(3)). The acromion clusters move
+    with the shoulder girdle, not only the thorax, so this is an approximation of
+    the thorax (errors of the order of the scapula's rotation on the thorax); it is
+    far closer to the trunk than the lab axes for a wheelchair racer whose trunk is
+    flexed far forward.
+
+    Attributes:
+        clusters: three marker names per cluster.
+    """
+
+    clusters: tuple[tuple[str, str, str], ...]
+
+    def markers(self) -> tuple[str, ...]:
+        """Names of the markers this rule reads."""
+        return tuple(n for c in self.clusters for n in c)
+
+
 PointRule = Marker | Midpoint | EpicondyleOffset | AcromionOffset | FunctionalSphere
 
 
@@ -178,11 +205,12 @@ class ArmMarkerMap:
     lab_axes: str = "x right, y forward, z up"
     head: PointRule | None = None
     notes: str = ""
+    trunk: StaticClusterTrunk | None = None
 
     def required_markers(self) -> tuple[str, ...]:
         """Every marker the mapping reads."""
         names: list[str] = []
-        for rule in (self.shoulder, self.elbow, self.wrist, self.thorax, self.head):
+        for rule in (self.shoulder, self.elbow, self.wrist, self.thorax, self.head, self.trunk):
             if rule is not None:
                 names.extend(n for n in rule.markers() if n not in names)
         return tuple(names)
@@ -213,11 +241,15 @@ PRESETS: dict[str, ArmMarkerMap] = {
         thorax=None,
         lab_axes="x forward, y up, z right",
         head=Midpoint(("Head1", "Head2", "Head3")),
+        trunk=StaticClusterTrunk((("ScapulaL1", "ScapulaL2", "ScapulaL3"),
+                                  ("ScapulaR1", "ScapulaR2", "ScapulaR3"))),
         notes=(
             "No medial epicondyle or styloid markers: the elbow is the lateral epicondyle "
             "moved 35 mm medially along the flexion axis (EpicondyleOffset) and the wrist "
             "is the centroid of the glove cluster on the back of the hand. The sternum marker is "
-            "missing in 97% of frames, so the lab axes are used instead of a thorax frame."
+            "missing in 97% of frames: the trunk orientation comes from the two acromion "
+            "clusters calibrated on the static trial (StaticClusterTrunk), or the lab axes "
+            "when no static trial is given."
         ),
     ),
     "kineticstoolkit_tennis_serve": ArmMarkerMap(
@@ -337,12 +369,60 @@ def _point(rec: Recording, rule: Marker | Midpoint) -> np.ndarray:
     return np.mean([rec.markers[n] for n in rule.names], axis=0)
 
 
-def joint_centres(recording: Recording, mapping: ArmMarkerMap | str) -> JointCentres:
+def _mean_rotation(rotations: list[np.ndarray]) -> np.ndarray:
+    """Chordal mean of rotations ``(frames, 3, 3)``, projected on SO(3) (NaN propagates)."""
+    m = np.sum(rotations, axis=0)
+    out = np.full_like(m, np.nan)
+    ok = np.all(np.isfinite(m), axis=(1, 2))
+    u, _, vt = np.linalg.svd(m[ok])
+    d = np.sign(np.linalg.det(u @ vt))
+    u[:, :, 2] *= d[:, None]
+    out[ok] = u @ vt
+    return out
+
+
+def static_trunk_rotation(
+    recording: Recording, static: Recording, trunk: StaticClusterTrunk, lab_axes: str
+) -> np.ndarray:
+    """Per-frame ``base_from_lab`` rotation from clusters calibrated on a static trial.
+
+    Args:
+        recording: the movement.
+        static: the static trial (subject upright, base axes = declared lab axes).
+        trunk: the clusters.
+        lab_axes: the declared lab convention of the static trial.
+
+    Returns:
+        Shape ``(frames, 3, 3)``, NaN where a cluster is missing.
+
+    Raises:
+        DegenerateFitError: a cluster is never fully visible in the static trial.
+    """
+    b_static = base_from_lab_matrix(lab_axes).T  # columns: base axes in lab coordinates
+    estimates = []
+    for names in trunk.clusters:
+        _, c_static = cluster_frames(*(np.array(static.markers[n]) for n in names))
+        ok = np.all(np.isfinite(c_static), axis=(1, 2))
+        if not ok.any():
+            raise DegenerateFitError(f"cluster {names} is never complete in the static trial")
+        c0 = _mean_rotation([c_static[ok]])[0] if ok.sum() == 1 else _mean_rotation(
+            [np.mean(c_static[ok], axis=0, keepdims=True)])[0]
+        _, c = cluster_frames(*(np.array(recording.markers[n]) for n in names))
+        estimates.append(c @ c0.T @ b_static)  # base axes (columns) in lab, per frame
+    b = _mean_rotation(estimates)
+    return np.swapaxes(b, 1, 2)
+
+
+def joint_centres(
+    recording: Recording, mapping: ArmMarkerMap | str, *, static: Recording | None = None
+) -> JointCentres:
     """Compute the shoulder, elbow, wrist (and head) centres of a recording.
 
     Args:
         recording: the recording (fill gaps first if wanted; NaN propagates).
         mapping: an :class:`ArmMarkerMap` or the name of a preset in :data:`PRESETS`.
+        static: the static trial, used when the map has a :class:`StaticClusterTrunk`
+            (without it the declared lab axes are used and ``info`` says so).
 
     Returns:
         The centres in the lab frame and the per-frame rotation to the base frame.
@@ -368,9 +448,17 @@ def joint_centres(recording: Recording, mapping: ArmMarkerMap | str) -> JointCen
             recording.markers[t.px], recording.markers[t.t8],
         )
         info["base_frame"] = "thorax (ISB) from markers"
+    elif mapping.trunk is not None and static is not None:
+        rot = static_trunk_rotation(recording, static, mapping.trunk, mapping.lab_axes)
+        info["base_frame"] = (
+            "trunk from the clusters " + ", ".join("/".join(c) for c in mapping.trunk.clusters)
+            + f" calibrated on the static trial {static.name}"
+        )
     else:
         rot = np.broadcast_to(base_from_lab_matrix(mapping.lab_axes), (n_frames, 3, 3)).copy()
         info["base_frame"] = f"declared lab axes {mapping.lab_axes!r}"
+        if mapping.trunk is not None:
+            info["base_frame"] += " (no static trial given for the trunk clusters)"
 
     if not isinstance(mapping.wrist, Marker | Midpoint):
         raise InputError("the wrist rule must be Marker or Midpoint")

@@ -3,8 +3,9 @@
 Each function returns one array per trial (radians, one value per sample), the form
 the statistics of :mod:`armposture.reaching.statistics` take. Criterion II is
 started from the measured start posture (the mean swivel angle over the first
-:data:`~armposture.reaching.statistics.POSTURE_WINDOW_S` of the trial, clipped into
-the feasible set of the first wrist sample), as the paper does. A trial on which an
+:data:`~armposture.reaching.statistics.POSTURE_WINDOW_S` of the trial, moved to the
+nearest feasible angle when it lies outside the joint limits, see
+:func:`feasible_start`), as the paper does. A trial on which an
 estimator fails (for example a posture outside the joint limits) gives NaN and is
 counted in the returned failure list, never dropped silently.
 """
@@ -19,7 +20,12 @@ from ..exceptions import ArmPostureError
 from .statistics import POSTURE_WINDOW_S, start_end, wrap_angle
 from .subject import Trial
 
-__all__ = ["criterion_one_swivels", "criterion_two_swivels", "combined_swivels"]
+__all__ = [
+    "criterion_one_swivels",
+    "criterion_two_swivels",
+    "combined_swivels",
+    "feasible_start",
+]
 
 
 def criterion_one_swivels(
@@ -41,19 +47,33 @@ def criterion_one_swivels(
     return out
 
 
-def _clip_into(phi: float, feasible) -> float:
-    """``phi`` if feasible, else the nearest feasible angle (on the circle)."""
-    if hasattr(feasible, "nearest"):  # armposture.feasible.SwivelSet
-        return float(phi) if bool(feasible.contains(phi)) else float(feasible.nearest(phi))
-    best, dist = phi, np.inf
-    for lo, hi in feasible:
-        if lo <= phi <= hi:
-            return phi
-        for edge in (lo, hi):
-            d = abs(float(wrap_angle(phi - edge)))
-            if d < dist:
-                best, dist = edge, d
-    return float(best)
+def feasible_start(arm, time: np.ndarray, wrist: np.ndarray, swivel: float) -> float:
+    """The initial swivel angle for Criterion II: ``swivel`` if feasible, else the nearest.
+
+    Feasibility is checked where Criterion II checks it: at the first sample of the
+    wrist trajectory smoothed by Criterion II's own filter. An angle outside the
+    feasible set is moved to the nearest feasible one (1e-6 rad inside the boundary).
+
+    Args:
+        arm: the :class:`armposture.Arm`.
+        time: shape ``(n,)`` [s].
+        wrist: shape ``(n, 3)`` [m], base frame.
+        swivel: the measured start swivel angle [rad].
+
+    Returns:
+        The initial swivel angle [rad].
+    """
+    from ..criteria import smooth_trajectory
+
+    first = smooth_trajectory(time, wrist).position[0]
+    feasible = arm.feasible_swivel(first)
+    if bool(feasible.contains(swivel)):
+        return float(swivel)
+    edge = float(feasible.nearest(swivel))
+    for lo, hi in feasible.intervals:
+        if lo - 1e-12 <= edge <= hi + 1e-12:
+            return float(min(max(edge, lo + 1e-6), hi - 1e-6)) if hi - lo > 2e-6 else edge
+    return edge
 
 
 def criterion_two_swivels(
@@ -81,8 +101,9 @@ def criterion_two_swivels(
         arm = arm_by_subject[t.subject]
         phi0, _ = start_end(t, t.swivel, POSTURE_WINDOW_S)
         try:
-            phi0 = _clip_into(phi0, arm.feasible_swivel(t.wrist[0] - t.shoulder[0]))
-            res = criterion_two(arm, t.time, t.wrist - t.shoulder, phi0)
+            wrist = t.wrist - t.shoulder
+            phi0 = feasible_start(arm, t.time, wrist, phi0)
+            res = criterion_two(arm, t.time, wrist, phi0)
             out.append(np.asarray(res.swivel, dtype=np.float64))
         except ArmPostureError as exc:
             failures.append(f"{t.subject} {t.spec.start}->{t.spec.end} r{t.spec.repeat}: {exc}")
