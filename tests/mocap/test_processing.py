@@ -167,3 +167,25 @@ def test_cluster_rigidity_static_vs_movement(shared_data):
     worst = max(r["max_deviation_mm"] for r in cluster_rigidity(static, shifted,
                                                                  ("ArmR1", "ArmR2", "ArmR3")))
     assert worst > 5.0
+
+
+def test_static_cluster_trunk(shared_data):
+    from armposture.mocap import base_from_lab_matrix
+
+    d = shared_data / "kineticstoolkit"
+    static, _ = fill_gaps(read_c3d(d / "kinematics_racing_static.c3d"), max_gap_frames=20)
+    moving, _ = fill_gaps(read_c3d(d / "kinematics_racing_propulsion.c3d"), max_gap_frames=20)
+    # the static trial calibrated on itself gives the declared lab axes
+    own = joint_centres(static, "kineticstoolkit_wheelchair", static=static).base_from_lab
+    lab = base_from_lab_matrix(PRESETS["kineticstoolkit_wheelchair"].lab_axes)
+    ok = np.all(np.isfinite(own), axis=(1, 2))
+    angle = np.degrees(np.arccos(np.clip((np.trace(own[ok] @ lab.T, axis1=1, axis2=2) - 1) / 2,
+                                         -1, 1)))
+    assert np.median(angle) < 2.0
+    # in the race the head sits on top of the trunk frame, not in front of the shoulder
+    jc = joint_centres(moving, "kineticstoolkit_wheelchair", static=static)
+    head = jc.in_base_frame()["head"]
+    assert np.nanmedian(head[:, 2]) > 0.15
+    jc_lab = joint_centres(moving, "kineticstoolkit_wheelchair")
+    assert abs(np.nanmedian(jc_lab.in_base_frame()["head"][:, 2])) < 0.1
+    assert "static trial" in jc.info["base_frame"]
