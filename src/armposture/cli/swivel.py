@@ -1,17 +1,175 @@
-"""``armposture swivel``: not implemented yet (placeholder registered by the CLI skeleton)."""
+"""``armposture swivel``: swivel and joint angles of a wrist trajectory by a criterion.
+
+Examples::
+
+    armposture swivel reach.csv --criterion one -o reach_swivel.csv
+    armposture swivel reach.csv --criterion two --side left --mass 60 --height 1.62 -o out.csv
+
+Input: a CSV file with a header and the columns ``time,wrist_x,wrist_y,wrist_z``
+(seconds; metres, in the arm's EXO-UL7 base frame: x right, y forward, z up,
+origin at the shoulder centre). Optional ``shoulder_x,shoulder_y,shoulder_z``:
+then the wrist relative to that shoulder is used (laboratory coordinates with the
+base-frame orientation). Optional ``elbow_x,elbow_y,elbow_z`` (with the shoulder
+columns): the measured swivel angle of the first row is the initial swivel angle
+of Criterion II, and ``--fit-weight`` fits the combined weight to the measured
+swivel angles.
+
+Output: one row per input row, ``time,swivel_rad,q1,...,q7`` [s, rad], written
+atomically.
+"""
 
 from __future__ import annotations
 
 import argparse
+import sys
 
 
 def add_parser(subparsers: argparse._SubParsersAction) -> None:
     """Register the ``swivel`` subcommand."""
-    p = subparsers.add_parser("swivel", help="(not implemented yet)")
+    p = subparsers.add_parser(
+        "swivel",
+        help="swivel and joint angles of a wrist trajectory (Criterion I, II or combined)",
+        description=__doc__.split("Examples::")[0].strip(),
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    p.add_argument("input", metavar="INPUT.csv", help="time,wrist_x,wrist_y,wrist_z [s, m]")
+    p.add_argument("--criterion", choices=("one", "two", "combined"), default="one",
+                   help="one: manipulability toward the mouth (eq 99); two: minimum joint "
+                        "work per step (eqs 100-103); combined: weighted (default one)")
+    p.add_argument("-o", "--output", required=True, metavar="OUTPUT.csv", help="output CSV")
+    p.add_argument("--side", choices=("right", "left"), default="right", help="arm (right)")
+    p.add_argument("--mass", type=float, default=75.0, help="body mass [kg] (75)")
+    p.add_argument("--height", type=float, default=1.75, help="body height [m] (1.75)")
+    p.add_argument("--initial-swivel-deg", type=float, default=None,
+                   help="Criterion II swivel angle at the first row [deg] (default: the "
+                        "measured one with elbow columns, else Criterion I's)")
+    p.add_argument("--weight", type=float, default=None,
+                   help="weight of Criterion I in the combined estimate (criteria/combined.toml)")
+    p.add_argument("--fit-weight", action="store_true",
+                   help="combined: fit the weight to the measured swivel (needs elbow and "
+                        "shoulder columns) and print it")
+    p.add_argument("--on-infeasible", choices=("raise", "nearest"), default="raise",
+                   help="a swivel angle with no posture inside the joint limits: error, or "
+                        "the nearest feasible angle (counted on stderr) (raise)")
     p.set_defaults(func=run)
 
 
+def _read(path: str):
+    import csv
+
+    import numpy as np
+
+    from ..exceptions import DataFileError, NonFiniteError
+
+    try:
+        with open(path, newline="", encoding="utf-8") as handle:
+            rows = list(csv.reader(handle))
+    except OSError as exc:
+        raise DataFileError(f"cannot read {path}: {exc}") from None
+    if len(rows) < 2:
+        raise DataFileError(f"{path}: needs a header and at least one data row.")
+    header = [h.strip() for h in rows[0]]
+    needed = ["time", "wrist_x", "wrist_y", "wrist_z"]
+    missing = [c for c in needed if c not in header]
+    if missing:
+        raise DataFileError(f"{path}: missing column(s) {', '.join(missing)}; the header is "
+                            f"{','.join(header)}.")
+    try:
+        data = np.array([[float(v) if v.strip() else np.nan for v in r] for r in rows[1:]
+                         if r], dtype=float)
+    except ValueError as exc:
+        raise DataFileError(f"{path}: non-numeric value: {exc}") from None
+    if data.ndim != 2 or data.shape[1] != len(header):
+        raise DataFileError(f"{path}: every row must have {len(header)} values.")
+    cols = {name: data[:, i] for i, name in enumerate(header)}
+    out = {"time": cols["time"],
+           "wrist": np.stack([cols[f"wrist_{a}"] for a in "xyz"], axis=1)}
+    for part in ("shoulder", "elbow"):
+        names = [f"{part}_{a}" for a in "xyz"]
+        if all(n in cols for n in names):
+            out[part] = np.stack([cols[n] for n in names], axis=1)
+    for key, arr in out.items():
+        bad = ~np.isfinite(arr) if arr.ndim == 1 else ~np.isfinite(arr).all(axis=1)
+        if bad.any():
+            raise NonFiniteError(
+                f"{path}: {key} has empty or NaN values in {int(bad.sum())} row(s), the first at "
+                f"data row {int(np.flatnonzero(bad)[0]) + 1}; fill or cut the gaps first."
+            )
+    return out
+
+
 def run(args: argparse.Namespace) -> int:
-    """Placeholder: report that the subcommand is not implemented."""
-    print("armposture swivel: not implemented yet")
-    return 1
+    """Compute the swivel and joint angles and write ``args.output``."""
+    import math
+
+    import numpy as np
+
+    from .. import load_exo_ul7, swivel_angle
+    from ..criteria import (
+        combine,
+        criterion_one,
+        criterion_two,
+        fit_weight,
+        load_combined,
+        mouth_target,
+    )
+    from ..criteria.filtering import check_time
+    from ..criteria.swivel_fan import postures
+    from ..exceptions import InputError
+    from ..io_utils import atomic_write
+
+    data = _read(args.input)
+    t = check_time(data["time"])
+    arm = load_exo_ul7(args.side, body_mass=args.mass, height=args.height)
+    wrist = data["wrist"]
+    if "shoulder" in data:
+        wrist = wrist - data["shoulder"] + arm.shoulder
+    target = arm.shoulder + mouth_target(args.height, args.side)
+    measured = None
+    if "elbow" in data:
+        if "shoulder" not in data:
+            raise InputError("elbow columns need the shoulder columns too.")
+        measured = np.asarray(swivel_angle(data["shoulder"], data["elbow"], data["wrist"],
+                                           arm.reference))
+    one = criterion_one(arm.shoulder, wrist, target, arm.reference,
+                        upper_arm_length=arm.upper_arm_length,
+                        forearm_length=arm.forearm_length)
+    wrist_used = wrist
+    if args.criterion == "one":
+        swivel = one
+    else:
+        if args.initial_swivel_deg is not None:
+            phi0 = math.radians(args.initial_swivel_deg)
+        elif measured is not None:
+            phi0 = float(measured[0])
+        else:
+            phi0 = float(one[0])
+        res = criterion_two(arm, t, wrist, phi0)
+        wrist_used = res.wrist
+        swivel = res.swivel
+        if args.criterion == "combined":
+            # Criterion I on the same (smoothed) wrist positions as Criterion II
+            one = criterion_one(arm.shoulder, res.wrist, target, arm.reference)
+            weight = args.weight if args.weight is not None else load_combined().weight
+            if args.fit_weight:
+                if measured is None:
+                    raise InputError("--fit-weight needs shoulder and elbow columns.")
+                fit = fit_weight(measured, one, res.swivel)
+                weight = fit.weight
+                print(f"fitted weight {fit.weight:.4f} (unconstrained {fit.unconstrained:.4f}); "
+                      f"rms {math.degrees(fit.rms):.2f} deg (Criterion I alone "
+                      f"{math.degrees(fit.rms_one):.2f}, II alone {math.degrees(fit.rms_two):.2f})",
+                      file=sys.stderr)
+            swivel = combine(one, res.swivel, weight)
+    if args.criterion == "two":
+        q, used, clamped = res.q, swivel, np.zeros(len(t), dtype=bool)
+    else:
+        q, used, clamped = postures(arm, wrist_used, swivel, on_infeasible=args.on_infeasible)
+    if clamped.any():
+        print(f"armposture swivel: {int(clamped.sum())} row(s) moved to the nearest feasible "
+              "swivel angle", file=sys.stderr)
+    with atomic_write(args.output, "w", newline="") as handle:
+        handle.write("time,swivel_rad," + ",".join(f"q{j + 1}" for j in range(q.shape[1])) + "\n")
+        for k in range(len(t)):
+            handle.write(",".join(repr(float(v)) for v in (t[k], used[k], *q[k])) + "\n")
+    return 0

@@ -212,3 +212,57 @@ class SwivelFan:
         """Joints 1-4 shifted by multiples of 2 pi into the limits where possible."""
         shifted = self.lo + np.mod(q - self.lo + 1e-9, 2.0 * math.pi) - 1e-9
         return np.where(shifted <= self.hi + 1e-9, shifted, q)
+
+
+def postures(
+    arm: Any, wrist: np.ndarray, swivel: np.ndarray, *, on_infeasible: str = "raise",
+    resolution: float = math.pi / 360,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Joint angles of swivel angles, optionally moved to the nearest feasible angle.
+
+    Args:
+        arm: an :class:`armposture.Arm`.
+        wrist: wrist centres ``(n, 3)`` [m].
+        swivel: swivel angles ``(n,)`` [rad].
+        on_infeasible: ``"raise"`` (a sample with no posture inside the joint
+            limits raises :class:`~armposture.exceptions.JointLimitError`) or
+            ``"nearest"`` (the nearest grid angle, step ``resolution``, whose
+            posture is inside the limits; flagged).
+        resolution: grid step of the ``"nearest"`` search [rad].
+
+    Returns:
+        ``(q (n, nq), swivel (n,), clamped (n,))``: the joint angles (wrist joints
+        0), the swivel angles used, and which samples were moved.
+
+    Raises:
+        JointLimitError: see ``on_infeasible``.
+    """
+    from ..exceptions import JointLimitError
+
+    wrist = np.asarray(wrist, dtype=float)
+    swivel = np.array(swivel, dtype=float)
+    q = np.zeros((wrist.shape[0], arm.nq))
+    clamped = np.zeros(wrist.shape[0], dtype=bool)
+    fan = None
+    for i, (w, phi) in enumerate(zip(wrist, swivel, strict=True)):
+        try:
+            q[i] = arm.inverse(w, float(phi))
+            continue
+        except JointLimitError as exc:
+            if on_infeasible == "raise":
+                raise JointLimitError(f"sample {i}: {exc}") from None
+        if fan is None:
+            fan = SwivelFan(arm)
+            n = int(math.ceil(2 * math.pi / resolution))
+            grid = -math.pi + np.arange(n) * (2 * math.pi / n)
+        q0 = np.asarray(arm.inverse(w, float(phi), limits="ignore"))
+        q4, ok = fan.joint_angles(w, q0, grid, float(phi))
+        if not ok.any():
+            raise JointLimitError(f"sample {i}: no swivel angle inside the joint limits for "
+                                  f"wrist {w.tolist()}.")
+        dist = np.abs(np.remainder(grid - phi + math.pi, 2 * math.pi) - math.pi)
+        k = int(np.argmin(np.where(ok, dist, np.inf)))
+        q[i, :4] = fan.wrap_into_limits(q4[k:k + 1])[0]
+        swivel[i] = grid[k]
+        clamped[i] = True
+    return q, swivel, clamped
