@@ -518,14 +518,20 @@ def _criterion_two(w, meas, rate, segs, body_mass, height, min_run, gravity):
     except Exception as exc:  # noqa: BLE001 - integration gap reported
         return out, [f"Criterion II not available ({type(exc).__name__}: {exc})"]
     ok = np.all(np.isfinite(w), axis=1) & np.isfinite(meas)
+    # Criterion II searches a grid of swivel angles (criteria/criterion_two.toml); a
+    # wrist whose feasible set is narrower than two grid steps can fall between them.
+    from ..criteria import load_criterion_two
+
+    narrow = 2.0 * float(load_criterion_two().resolution)
     feasible = np.zeros(n, bool)
     for i in np.flatnonzero(ok):
         fs = arm.feasible_swivel(w[i])
-        feasible[i] = not getattr(fs, "empty", False)
+        feasible[i] = float(getattr(fs, "measure", 2 * math.pi)) >= narrow
     if (ok & ~feasible).any():
         notes.append(f"Criterion II: {int((ok & ~feasible).sum())} of {int(ok.sum())} frames have "
-                     "a wrist where no swivel angle respects the EXO-UL7 joint limits (in this "
-                     "base frame); Criterion II is NaN there")
+                     f"a wrist whose swivel angles inside the EXO-UL7 joint limits span less than "
+                     f"{math.degrees(narrow):.0f} deg (two steps of Criterion II's search grid) or "
+                     "nothing; Criterion II is NaN there")
     runs = finite_runs(ok & feasible, min_run)
     t = np.arange(n) / rate
     failed = 0

@@ -14,7 +14,7 @@ import json
 import math
 from collections import Counter, defaultdict
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import numpy as np
@@ -299,8 +299,9 @@ def run_study(out_dir: Path, *, quick: bool = False, seed: int = 0,
 
     Args:
         out_dir: output folder (created).
-        quick: two subjects, one repeat per start target (about 2 s without
-            Criterion II, 20 s with it: Criterion II costs about 2 ms per sample).
+        quick: two subjects, one repeat per start target, sampled at 25 Hz instead of
+            50 Hz (about 2 s without Criterion II, 10 s with it: Criterion II costs
+            about 2 ms per sample).
         seed: seed of the simulation.
         progress: optional progress callback.
         criterion_two: run Criterion II (and the combination).
@@ -312,7 +313,10 @@ def run_study(out_dir: Path, *, quick: bool = False, seed: int = 0,
     n_subjects, repeats = (2, 1) if quick else (5, 5)
     if progress:
         progress(f"simulating {n_subjects} subjects x 8 sessions x 7 starts x {repeats}")
-    subjects, trials = simulate_protocol(seed, n_subjects=n_subjects, repeats=repeats)
+    subjects = default_subjects(seed, n_subjects)
+    if quick:  # 25 Hz: Criterion II's cost is per sample
+        subjects = [replace(s, rate=25.0) for s in subjects]
+    subjects, trials = simulate_protocol(seed, subjects=subjects, repeats=repeats)
     sw, notes = estimate(trials, subjects, criterion_two=criterion_two, progress=progress)
     a = analyse(trials, sw, simulated=True, notes=notes)
     tables = write_tables(a, out_dir)
