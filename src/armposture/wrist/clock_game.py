@@ -171,7 +171,11 @@ class SimulatedSubject:
             ``radians(thickness_deg)`` in rotation-vector units].
         style_sd: SD of the trial-to-trial change of ``C4, C5, C6``.
         preference_stiffness: ``K_w`` of the loading model [N m/rad].
-        noise_bandwidth: cut-off of the torsional noise [Hz].
+        noise_bandwidth: cut-off of the torsional noise [Hz]. Slow (1.5 Hz):
+            the scatter is a torsional drift, not a tremor; a 5 Hz noise of the
+            same SD would make the PS-axis torques of the clock game noise-driven
+            (several N m through the robot's inertia) while steadying the per-trial
+            coefficients (C5 SD per trial 0.12 at 1.5 Hz, 0.08 at 5 Hz).
     """
 
     name: str

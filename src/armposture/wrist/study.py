@@ -217,11 +217,26 @@ def run_study(
             "C4_mean": float(C[:, 3].mean()), "C5_mean": float(C[:, 4].mean()),
             "C5_min": float(C[:, 4].min()), "C5_max": float(C[:, 4].max()),
             "C6_mean": float(C[:, 5].mean()),
+            "C4_abs_mean": float(np.abs(C[:, 3]).mean()),
+            "C6_abs_mean": float(np.abs(C[:, 5]).mean()),
             "C5_between_subject_sd": float(
                 np.std([C[i * 4:(i + 1) * 4, 4].mean() for i in range(len(PAPER_LIKE_SUBJECTS))])
             ),
             "thickness_deg_mean": float(th.mean()),
         }
+    # Distance of each condition's surfaces from the subject's own (hand-held) surfaces:
+    # RMS over the disk of the 30-degree targets of the difference of eq 9 [deg of r units].
+    g = np.linspace(-1, 1, 21) * np.tan(np.radians(15.0))
+    Y, Z = np.meshgrid(g, g)
+    disk = Y**2 + Z**2 <= np.tan(np.radians(15.0)) ** 2
+    for name in conds:
+        d = []
+        for subj in PAPER_LIKE_SUBJECTS:
+            own = sessions[(subj.name, "hand-held")][1].coefficients.mean(axis=0)
+            cur = sessions[(subj.name, name)][1].coefficients.mean(axis=0)
+            diff = donders_surface(cur, Y[disk], Z[disk]) - donders_surface(own, Y[disk], Z[disk])
+            d.append(np.sqrt(np.mean(diff**2)))
+        summary[name]["surface_distance_from_hand_held_deg"] = float(np.degrees(np.mean(d)))
     res["clock_game"] = summary
 
     # 3. Identification.
@@ -482,9 +497,10 @@ def report_section(out_dir: Path, *, quick: bool, progress: Progress | None = No
                    "000 Fig 5"),
         Comparison("mean C5, robot motors off", round(cg["MO"]["C5_mean"], 3), "> 0, near +1/2",
                    "", "loading model of armposture.wrist.clock_game", "000 Fig 6"),
-        Comparison("mean |C4|, |C6| robot motors off",
-                   f"{abs(cg['MO']['C4_mean']):.3f}, {abs(cg['MO']['C6_mean']):.3f}", "small", "",
-                   "", "000 section V"),
+        Comparison("mean |C4|, |C6| per trial, robot motors off",
+                   f"{cg['MO']['C4_abs_mean']:.3f}, {cg['MO']['C6_abs_mean']:.3f}", "small", "",
+                   f"hand-held: {cg['hand-held']['C4_abs_mean']:.3f}, "
+                   f"{cg['hand-held']['C6_abs_mean']:.3f}", "000 section V"),
         Comparison("g_PS identified", round(idr["g_PS"], 4), 2.254, "N m",
                    f"{idr['g_PS_error_pct']:+.1f} % (simulated tests)", "001 III-B"),
         Comparison("b_PS identified", round(idr["b_PS"], 4), 0.055, "N m s/rad",
