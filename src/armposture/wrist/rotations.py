@@ -26,6 +26,13 @@ exactly ``pi`` (``w == 0`` in the quaternion) raises
 and no infinity or NaN is returned. Eq 1 of paper 000 (``vee(R - R^T) /
 (1 + trace R)``) is the same map away from ``pi`` but loses all precision near it
 (0/0); it is kept as :func:`rotvec_from_matrix_eq1` for reference and tests.
+
+Why not only scipy: ``scipy.spatial.transform.Rotation.from_matrix`` silently
+projects a non-orthonormal matrix onto SO(3) and ``from_quat`` silently
+normalises a non-unit quaternion; here both raise
+:class:`~armposture.exceptions.RotationError` (measured data that is not a
+rotation is a bug upstream, not rounding). The tests check that both libraries
+agree on valid input (scalar-first quaternions, active matrices).
 """
 
 from __future__ import annotations
