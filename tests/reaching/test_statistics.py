@@ -75,3 +75,13 @@ def test_slope_definition_and_categories():
         trajectory_slope([0.1, 0.2], [0.1, 0.2])
     # a 2 pi offset between the two series does not change the slope
     assert trajectory_slope(meas, est + 2 * math.pi) == pytest.approx(0.92, abs=1e-3)
+
+
+def test_failed_estimate_gives_undefined_slope_not_a_crash():
+    from armposture.reaching import trajectory_slopes
+
+    trials = [_trial(25, 33, 0.1, 0.2), _trial(33, 25, 0.25, 0.05)]
+    meas = [t.swivel for t in trials]
+    est = [trials[0].swivel * 0.5, np.full(trials[1].time.shape, np.nan)]
+    p = trajectory_slopes(trials, meas, est)
+    assert p[0] == pytest.approx(2.0) and math.isnan(p[1])

@@ -229,10 +229,16 @@ def slope_category(p: float) -> str:
 def trajectory_slopes(
     trials: Sequence[Trial], measured: Sequence[np.ndarray], estimated: Sequence[np.ndarray]
 ) -> list[float]:
-    """p_TJ of every trial, in order."""
+    """p_TJ of every trial, in order (NaN for a trial whose estimate failed, all NaN)."""
     _check(trials, measured)
     _check(trials, estimated)
-    return [trajectory_slope(m, e) for m, e in zip(measured, estimated, strict=True)]
+    out = []
+    for m, e in zip(measured, estimated, strict=True):
+        try:
+            out.append(trajectory_slope(m, e))
+        except DegenerateFitError:
+            out.append(math.nan)
+    return out
 
 
 def mean_target_errors(
