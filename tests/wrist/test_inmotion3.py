@@ -61,3 +61,19 @@ def test_ps_dynamics_and_housing_mass():
     np.testing.assert_allclose(im.ps_axis_torque(0.3, 1.0, 2.0),
                                0.012 * 2.0 + 0.055 * 1.0 + 2.254 * np.sin(0.3))
     assert 1.3 < im.housing_mass_from_gravity() < 1.6
+
+
+def test_eq6_recovers_ps_torque_from_a_full_handle_wrench():
+    rng = np.random.default_rng(6)
+    q = configs(7, 200)
+    q[:, 1:] = 0.0  # AA and FE locked at rest, as in the identification tests
+    tau = rng.normal(size=200)
+    F_s = im.handle_wrench_for_ps_torque(q, tau, rng, force_sd=10.0, moment_sd=1.0)
+    assert np.abs(F_s[:, :3]).max() > 5  # large off-axis forces in the reading
+    np.testing.assert_allclose(im.joint_torques_from_sensor_wrench(q, F_s)[:, 0], tau,
+                               atol=1e-12)
+    # sensor_wrench_from_base inverts wrench_in_base.
+    F0 = rng.normal(size=(5, 6))
+    T = im.sensor_pose(q[:5])
+    np.testing.assert_allclose(im.wrench_in_base(im.sensor_wrench_from_base(F0, T), T), F0,
+                               atol=1e-13)

@@ -8,7 +8,9 @@ Two procedures, run on simulated tests with noise:
   is solved exactly; each hold's recorded torque carries a random scatter (SD
   0.05 N m: R^2 about 0.995, Fig 6 reports 0.98) and a stiction offset.
 * **Inertia and friction** (section III-C, eq 7): with gravity compensated the
-  user back-drives the axis with rapid oscillations; the load-cell torque is
+  user back-drives the axis with rapid oscillations; the load cell reads a
+  six-axis wrench (with off-axis forces of 5 N and moments of 0.3 N m SD that
+  load only the locked AA/FE axes), eq 6 maps it to the PS torque, which is
   regressed on velocity and acceleration:
   ``tau_sens = tau_0 + b_PS q' + B_PS q''``.
 
@@ -36,7 +38,12 @@ import numpy as np
 from .._validation import as_array
 from ..exceptions import DegenerateFitError, ShapeError
 from .force_control import GC, Condition, HumanImpedance, simulate_ps_axis
-from .inmotion3 import PAPER_PS_AXIS, PSAxisParameters
+from .inmotion3 import (
+    PAPER_PS_AXIS,
+    PSAxisParameters,
+    handle_wrench_for_ps_torque,
+    joint_torques_from_sensor_wrench,
+)
 
 __all__ = [
     "GravityFit",
@@ -347,7 +354,13 @@ def identify_ps_axis(
             rng, GC, robot=robot, estimates=est, duration=duration, rate=rate,
             delay_steps=delay_steps,
         )
-        _, qd, qdd, tau = filtered_derivatives(sim.q_measured, sim.tau_sensed, rate, cutoff=cutoff)
+        # The load cell reads a full wrench (the hand also pushes on the locked AA/FE
+        # axes); eq 6 maps it back to the PS torque.
+        q3 = np.stack([sim.q_measured, 0 * sim.q, 0 * sim.q], axis=-1)
+        wrench = handle_wrench_for_ps_torque(q3, sim.tau_sensed, rng, force_sd=5.0,
+                                             moment_sd=0.3)
+        tau_eq6 = joint_torques_from_sensor_wrench(q3, wrench)[..., 0]
+        _, qd, qdd, tau = filtered_derivatives(sim.q_measured, tau_eq6, rate, cutoff=cutoff)
         edge = int(rate)  # drop the filter's edge transients (1 s each side)
         fits.append(fit_inertia_friction(tau[edge:-edge], qd[edge:-edge], qdd[edge:-edge]))
     raw = float(np.mean([f.damping for f in fits]))

@@ -43,6 +43,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .._validation import as_array, as_vectors
+from ..exceptions import InputError
 from .gimbals import rot_x, rot_y, rot_z
 
 __all__ = [
@@ -53,6 +54,8 @@ __all__ = [
     "sensor_pose",
     "spatial_jacobian",
     "wrench_in_base",
+    "sensor_wrench_from_base",
+    "handle_wrench_for_ps_torque",
     "joint_torques_from_sensor_wrench",
     "ps_axis_torque",
     "housing_mass_from_gravity",
@@ -228,3 +231,60 @@ def housing_mass_from_gravity(
     """
     g = geometry or InMotion3Geometry()
     return params.gravity / (GRAVITY * g.b)
+
+
+def sensor_wrench_from_base(wrench_base, T_0S) -> np.ndarray:
+    """Inverse of :func:`wrench_in_base`: a spatial wrench expressed in sensor coordinates.
+
+    ``f_S = R^T f_0``, ``m_S = R^T (m_0 - p x f_0)``.
+
+    Args:
+        wrench_base: spatial wrench ``(f_0, m_0)`` (moment about the base origin),
+            shape ``(..., 6)``.
+        T_0S: sensor pose, shape ``(..., 4, 4)``.
+
+    Returns:
+        ``(f_S, m_S)`` at the sensor origin in sensor axes, shape ``(..., 6)``.
+    """
+    F = as_vectors(wrench_base, "wrench_base", size=6)
+    T = as_array(T_0S, "T_0S")
+    R, p = T[..., :3, :3], T[..., :3, 3]
+    Rt = np.swapaxes(R, -1, -2)
+    f_s = (Rt @ F[..., :3, None])[..., 0]
+    m_s = (Rt @ (F[..., 3:] - np.cross(p, F[..., :3]))[..., None])[..., 0]
+    return np.concatenate([f_s, m_s], axis=-1)
+
+
+def handle_wrench_for_ps_torque(
+    q, tau_ps, rng: np.random.Generator | None = None, *, force_sd: float = 0.0,
+    moment_sd: float = 0.0, geometry: InMotion3Geometry | None = None,
+) -> np.ndarray:
+    """A load-cell reading (sensor frame) whose PS torque (eq 6) is ``tau_ps``.
+
+    The user's hand also pushes and twists the handle in ways that load only the
+    (locked) AA and FE axes or the structure: random forces and moments with the
+    given SDs are added in the base frame, keeping the moment about the PS axis
+    equal to ``tau_ps``. Used to run the identification through eq 6.
+
+    Args:
+        q: joint angles [rad], shape ``(..., 3)``.
+        tau_ps: user's torque about the PS axis [N m], shape ``(...)``.
+        rng: generator for the off-axis components (required if an SD > 0).
+        force_sd: SD of the off-axis force components [N].
+        moment_sd: SD of the moment components about y0 and z0 [N m].
+        geometry: lengths of Fig 4.
+
+    Returns:
+        Wrenches ``(f_S, m_S)`` in the sensor frame, shape ``(..., 6)``.
+    """
+    q = as_vectors(q, "q")
+    tau = np.broadcast_to(as_array(tau_ps, "tau_ps"), q.shape[:-1])
+    F0 = np.zeros(q.shape[:-1] + (6,))
+    if force_sd or moment_sd:
+        if rng is None:
+            raise InputError("pass rng=numpy.random.default_rng(seed) for off-axis components.")
+        F0[..., :3] = rng.normal(0.0, force_sd, q.shape[:-1] + (3,))
+        F0[..., 4:] = rng.normal(0.0, moment_sd, q.shape[:-1] + (2,))
+    # The PS axis is x0 through the base origin: its torque is m_0x (spatial moment).
+    F0[..., 3] = tau
+    return sensor_wrench_from_base(F0, sensor_pose(q, geometry))
