@@ -170,7 +170,7 @@ class CriterionTwoConfig:
         cutoff_hz: Butterworth cut-off frequency [Hz].
         order: Butterworth order.
         resolution: swivel grid step of the global search [rad].
-        zoom_levels: local grids (each 4 times finer) refining the best grid angle.
+        local_resolution: step of the local grids around the best angle [rad].
         joints: 1-based joints whose work enters eq 103.
         locked_wrist: q5..q7 during reaching [rad].
         source: the file it was read from.
@@ -182,7 +182,7 @@ class CriterionTwoConfig:
     cutoff_hz: float
     order: int
     resolution: float
-    zoom_levels: int
+    local_resolution: float
     joints: tuple[int, ...]
     locked_wrist: tuple[float, float, float]
     source: str = ""
@@ -273,7 +273,8 @@ def load_criterion_two(path: Path | str | None = None) -> CriterionTwoConfig:
         order=_integer(data, path, "filter.order", low=1),
         resolution=_number(data, path, "search.resolution", low=0.0, high=math.pi / 4,
                            low_open=True),
-        zoom_levels=_integer(data, path, "search.zoom_levels", low=0),
+        local_resolution=_number(data, path, "search.local_resolution", low=0.0,
+                                 high=math.pi / 4, low_open=True),
         joints=tuple(int(j) for j in joints),
         locked_wrist=_vector(data, path, "dynamics.locked_wrist"),  # type: ignore[arg-type]
         source=str(path),

@@ -17,11 +17,12 @@ The cost of the step is ``C = sum_i |W_i|`` over joints 1-4 (eq 103). At each st
 :func:`criterion_two` picks the swivel angle of the next wrist sample that
 minimises ``C``, searching the **whole** swivel circle on a grid (step
 ``search.resolution`` of ``criteria/criterion_two.toml``, 2 degrees) plus the
-previous angle itself, every candidate whose posture violates a joint limit
-excluded, then refining around the best angle
-by ``search.zoom_levels`` local grids (9 points, each four times finer than the
-last) and a final parabolic-interpolation step (each kept only if it lowers the
-cost).
+previous angle itself and a local grid (``search.local_resolution``, 0.5 degree,
+over +-1 global step) around the constant-rate prediction
+``2 phi_k - phi_k-1``; every candidate whose posture violates a joint limit is
+excluded. If the best candidate lies outside the local grid, a local grid around
+it is evaluated too; a final parabolic-interpolation step through the best local
+point and its neighbours is kept if it lowers the cost.
 No local minimum can trap the search: the answer is the global minimum over the
 feasible set up to the grid step (a minimum narrower than a grid step can be
 missed). The postures are those of the inverse-kinematics branch continuous
@@ -257,8 +258,6 @@ def _parabola_vertex(
 class _Stepper:
     """One greedy step of Criterion II, with the model data and buffers reused."""
 
-    #: Zoom factor: each zoom level has 2 * ZOOM + 1 points spaced 1/ZOOM of the last.
-    ZOOM = 4
 
     def __init__(self, arm: Any, config: CriterionTwoConfig) -> None:
         self.arm = arm
@@ -269,6 +268,8 @@ class _Stepper:
         n = int(math.ceil(2.0 * math.pi / config.resolution - 1e-9))
         self.grid = -math.pi + np.arange(n) * (2.0 * math.pi / n)
         self.step_size = 2.0 * math.pi / n
+        half = max(int(round(self.step_size / config.local_resolution)), 1)
+        self.offsets = config.local_resolution * np.arange(-half, half + 1)
 
     def reference(self, wrist, phi_prev, q_prev, index: int) -> np.ndarray:
         """One IK solution at the new wrist, continuous with the previous joints."""
@@ -291,13 +292,23 @@ class _Stepper:
         cost = np.where(ok, step_work(tau_prev, tau, (q - q_prev)[:, self.sel]), np.inf)
         return cost, q, qd, qdd, tau
 
-    def step(self, wrist, phi_prev, q_prev, qd_prev, tau_prev, dt, index: int):
-        """Best swivel angle of the next sample and its state."""
+    def step(self, wrist, phi_prev, q_prev, qd_prev, tau_prev, dt, index: int,
+             phi_before: float | None = None):
+        """Best swivel angle of the next sample and its state.
+
+        Candidates: the whole-circle grid, the previous angle, and a local grid
+        around the constant-rate prediction ``2 phi_prev - phi_before`` (where the
+        minimum usually is: the inertial torques make the cost sharp). If the best
+        candidate is not inside that local grid, a local grid around it is
+        evaluated too; then one parabolic step through the best local point.
+        """
         q_ref = self.reference(wrist, phi_prev, q_prev, index)
         ctx = self.fan.prepare(wrist, q_ref, phi_prev)
         args = (q_prev, qd_prev, tau_prev, dt)
-        # the grid plus the previous angle itself (keeping the posture is a candidate)
-        candidates = np.append(self.grid, phi_prev)
+        predicted = phi_prev if phi_before is None else 2.0 * phi_prev - phi_before
+        local = predicted + self.offsets
+        n_grid, n_local = self.grid.size, local.size
+        candidates = np.concatenate([local, self.grid, [phi_prev]])
         cost, q, qd, qdd, tau = self.evaluate(ctx, candidates, *args)
         best = int(np.argmin(cost))
         if not np.isfinite(cost[best]):
@@ -308,21 +319,21 @@ class _Stepper:
             )
         phi = float(candidates[best])
         out = (cost[best], q[best], qd[best], qdd[best], tau[best])
-        spacing = self.step_size
-        for _ in range(self.config.zoom_levels):
-            # 2 * ZOOM + 1 points over +-1 spacing around the best so far
-            spacing /= self.ZOOM
-            local = phi + spacing * np.arange(-self.ZOOM, self.ZOOM + 1)
-            c, q, qd, qdd, tau = self.evaluate(ctx, local, *args)
-            k = int(np.argmin(c))
-            if c[k] < out[0]:
-                phi, out = float(local[k]), (c[k], q[k], qd[k], qdd[k], tau[k])
-        if self.config.zoom_levels:
-            x = _parabola_vertex(local, c, k, periodic=False)
-            if x is not None:
-                c1, q1, qd1, qdd1, tau1 = self.evaluate(ctx, np.array([x]), *args)
-                if c1[0] < out[0]:
-                    phi, out = x, (c1[0], q1[0], qd1[0], qdd1[0], tau1[0])
+        if best < n_local:
+            local_cost, k = cost[:n_local], best
+        else:
+            local = phi + self.offsets
+            lc, lq, lqd, lqdd, ltau = self.evaluate(ctx, local, *args)
+            k = int(np.argmin(lc))
+            local_cost = lc
+            if lc[k] < out[0]:
+                phi, out = float(local[k]), (lc[k], lq[k], lqd[k], lqdd[k], ltau[k])
+        del n_grid
+        x = _parabola_vertex(local, local_cost, k, periodic=False)
+        if x is not None:
+            c1, q1, qd1, qdd1, tau1 = self.evaluate(ctx, np.array([x]), *args)
+            if c1[0] < out[0]:
+                phi, out = x, (c1[0], q1[0], qd1[0], qdd1[0], tau1[0])
         return float(_wrap(phi)), *out
 
 
@@ -378,7 +389,8 @@ def criterion_two(
     for k in range(frames - 1):
         dt = float(t[k + 1] - t[k])
         phi, c, q, qd, qdd, tau = stepper.step(smoothed.position[k + 1], swivel[k], qs[k],
-                                               qds[k], taus[k], dt, k + 1)
+                                               qds[k], taus[k], dt, k + 1,
+                                               swivel[k - 1] if k > 0 else None)
         swivel[k + 1], work[k] = phi, c
         qs[k + 1], qds[k + 1], qdds[k + 1], taus[k + 1] = q, qd, qdd, tau
     q_out = stepper.dynamics.full(stepper.fan.wrap_into_limits(qs))
