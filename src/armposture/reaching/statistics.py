@@ -18,9 +18,11 @@ the measured one (``trial.swivel``) or an estimator's. Definitions:
   of the measured swivel angle on the estimated swivel angle along one trajectory,
   ``p = cov(est, meas) / var(est)`` (section 5.2: "regression of the measured swivel
   angles with respect to the estimated swivel angles"). Categories: green
-  ``p > 0.6``, red ``p < -0.6``, yellow otherwise. A trajectory whose estimate does
-  not vary (``var(est)`` below ``(0.01 deg)^2``) has no defined slope (NaN, category
-  ``"undefined"``).
+  ``p > 0.6``, red ``p < -0.6``, yellow otherwise. **Chosen:** a trajectory whose
+  estimate hardly varies (SD along the trajectory below :data:`FLAT_ESTIMATE_SD_DEG`
+  = 0.5 deg, of the order of the measurement noise) has no meaningful slope (a
+  near-zero variance in the denominator makes ``p`` explode): NaN, category
+  ``"undefined"``, counted separately. The paper does not discuss this case.
 * **MEAN_target** (Figs 16-17): the mean absolute estimation error of the postures at
   a target (the start postures of the trials leaving it and the end postures of the
   trials reaching it). Categories: green < 10 deg, red > 20 deg, yellow between.
@@ -40,6 +42,7 @@ from .subject import Trial
 
 __all__ = [
     "POSTURE_WINDOW_S",
+    "FLAT_ESTIMATE_SD_DEG",
     "SLOPE_THRESHOLD",
     "MEAN_TARGET_THRESHOLDS_DEG",
     "TargetPostures",
@@ -62,7 +65,9 @@ POSTURE_WINDOW_S = 0.1
 SLOPE_THRESHOLD = 0.6
 #: MEAN_target thresholds of Figs 16-17 [deg].
 MEAN_TARGET_THRESHOLDS_DEG = (10.0, 20.0)
-_MIN_VAR = math.radians(0.01) ** 2
+#: Below this SD of the estimate along a trajectory, p_TJ is undefined [deg].
+FLAT_ESTIMATE_SD_DEG = 0.5
+_MIN_VAR = math.radians(FLAT_ESTIMATE_SD_DEG) ** 2
 
 
 def wrap_angle(x: np.ndarray) -> np.ndarray:

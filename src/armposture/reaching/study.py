@@ -277,12 +277,16 @@ def write_figures(a: Analysis, out: Path) -> list[tuple[Path, str]]:
         if src not in a.slopes:
             continue
         slopes = np.asarray(a.slopes[src])
-        if np.isfinite(slopes).any():
-            i = int(np.nanargmax(slopes)) if src == "criterion_two" else int(np.nanargmin(slopes))
+        if not np.isfinite(slopes).any():
+            continue
+        # the trials closest to the paper's two examples, p_TJ = 0.92 and -0.66 (Fig 15)
+        for tag, goal in (("a_good", 0.92), ("b_bad", -0.66)):
+            i = int(np.nanargmin(np.abs(slopes - goal)))
             figs.append((figures.plot_trajectory_example(
                 a.trials[i], a.swivels["measured"][i], a.swivels[src][i], float(slopes[i]),
-                out / f"reaching_fig15_example_{src}.png", source=src, simulated=a.simulated),
-                f"{sim}p_TJ along one trajectory, {src} (cf. Fig 15)"))
+                out / f"reaching_fig15{tag}_{src}.png", source=src, simulated=a.simulated),
+                f"{sim}p_TJ along the trajectory closest to p_TJ = {goal:g}, {src} "
+                "(cf. Fig 15)"))
     for src, fig in (("criterion_one", 16), ("criterion_two", 17)):
         if src in a.pair_slopes:
             figs.append((figures.plot_categories(a, out / f"reaching_fig{fig}_categories_{src}.png",
