@@ -12,7 +12,7 @@ from armposture.report import Section
 ROOT = Path(__file__).resolve().parents[2]
 
 
-def test_report_section_quick(tmp_path, shared_data):
+def test_report_section_quick(tmp_path):
     from armposture.wrist import report_section
 
     sec = report_section(tmp_path, quick=True)
@@ -27,7 +27,8 @@ def test_report_section_quick(tmp_path, shared_data):
     assert res["clock_game"]["MO"]["C5_mean"] > 0.3
     for key in ("g_PS_error_pct", "b_PS_error_pct", "B_PS_error_pct"):
         assert abs(res["identification"][key]) < 5
-    assert res["real_data"]["drill_missing"] == 106
+    if res["real_data"]:  # present when ../shared/data is (tests/wrist/test_recordings.py)
+        assert res["real_data"]["drill_missing"] == 106
     names = {c.quantity for c in sec.comparisons}
     assert "perceived inertia, K_P = 250" in names
     # docs/wrist.md shows the clock-game numbers, which --quick does not change.
@@ -38,10 +39,12 @@ def test_report_section_quick(tmp_path, shared_data):
 
 
 def test_cli_wrist_quick_tables(tmp_path, capsys):
-    code = main(["wrist", "-o", str(tmp_path), "--quick", "--no-figures", "--data",
-                 str(tmp_path / "absent")])
+    empty = tmp_path / "no_recordings"
+    empty.mkdir()
+    code = main(["wrist", "-o", str(tmp_path), "--quick", "--no-figures", "--data", str(empty)])
     out = capsys.readouterr().out
     assert code == 0
+    assert "real recordings: not found" in out
     assert "Helmholtz C5 = +0.500000000000" in out
     for name in ("wrist_table_I.csv", "wrist_identification.csv", "wrist_perceived_inertia.csv",
                  "wrist_donders_clock_game.csv", "wrist_results.json"):
@@ -49,6 +52,12 @@ def test_cli_wrist_quick_tables(tmp_path, capsys):
     header = (tmp_path / "wrist_table_I.csv").read_text().splitlines()[0]
     assert header.startswith("condition,peak_ps")
     assert len((tmp_path / "wrist_table_I.csv").read_text().splitlines()) == 7
+
+
+def test_cli_wrist_missing_data_folder_is_one_line_error(tmp_path, capsys):
+    code = main(["wrist", "-o", str(tmp_path), "--quick", "--data", str(tmp_path / "absent")])
+    assert code == 2
+    assert capsys.readouterr().err.startswith("armposture wrist: error: --data")
 
 
 def load(name):

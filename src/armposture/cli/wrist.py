@@ -35,8 +35,11 @@ def run(args: argparse.Namespace) -> int:
     """Run the study and print its main numbers."""
     from pathlib import Path
 
+    from ..exceptions import DataFileError
     from ..wrist.study import run_study
 
+    if args.data and not Path(args.data).is_dir():
+        raise DataFileError(f"--data {args.data}: no such folder of recordings.")
     res = run_study(
         Path(args.out), quick=args.quick, seed=args.seed,
         data_dir=Path(args.data) if args.data else None, figures=not args.no_figures,
@@ -60,6 +63,8 @@ def run(args: argparse.Namespace) -> int:
         keys = ("peak_ps", "peak_3dof", "mean_ps", "mean_3dof")
         print(f"  {c:4s}  " + "  ".join(f"{r[k][0]:.3f}+-{r[k][1]:.3f}" for k in keys))
     real = res.get("real_data")
+    if not real:
+        print("real recordings: not found (set ARMPOSTURE_DATA or pass --data); skipped")
     if real and "racing" in real:
         rc = real["racing"]
         print(f"racing hand-in-forearm: thickness {rc['thickness']:.4f} (x along the forearm), "
