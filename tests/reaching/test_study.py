@@ -47,3 +47,18 @@ def test_cli_quick(tmp_path, capsys):
     assert code == 0
     assert (tmp_path / "reaching_consistency.csv").is_file()
     assert "SIMULATED" in capsys.readouterr().out
+
+
+def test_report_section_quick(tmp_path):
+    from armposture.reaching import report_section
+    from armposture.report import Section
+
+    sec = report_section(tmp_path, quick=True, criterion_two=False)  # CII: see wiring test
+    assert isinstance(sec, Section) and sec.key == "reaching"
+    assert "SIMULATED" in sec.summary and "SIMULATED" in sec.title
+    quantities = [c.quantity for c in sec.comparisons]
+    assert any(q.startswith("criterion_one") for q in quantities)
+    assert any("Criterion II skipped" in n for n in [sec.summary])
+    for path, _ in sec.figures:
+        assert path.is_file() and tmp_path in path.parents
+    assert all(p.is_file() for p in sec.tables.values())

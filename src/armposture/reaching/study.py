@@ -328,11 +328,19 @@ def run_study(out_dir: Path, *, quick: bool = False, seed: int = 0,
     return a, tables, figs
 
 
-def report_section(out_dir: Path, *, quick: bool, progress=None):
-    """The reaching study's section of the ``armposture reproduce`` report."""
+def report_section(out_dir: Path, *, quick: bool, progress=None, criterion_two: bool = True):
+    """The reaching study's section of the ``armposture reproduce`` report.
+
+    Args:
+        out_dir: folder for the figures and tables.
+        quick: small run (see :func:`run_study`).
+        progress: optional progress callback.
+        criterion_two: include Criterion II and the combination (the slow part).
+    """
     from ..report import Comparison, Section
 
-    a, tables, figs = run_study(Path(out_dir), quick=quick, progress=progress)
+    a, tables, figs = run_study(Path(out_dir), quick=quick, progress=progress,
+                                criterion_two=criterion_two)
     comps = []
     metrics: dict[str, float] = {}
     for src, (pm, px) in PAPER_CONSISTENCY_DEG.items():
