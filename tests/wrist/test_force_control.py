@@ -80,3 +80,17 @@ def test_table_one_ordering_and_reductions():
     # The paper: -90 % peak with FC4 against MO in the PS task (we accept 80-97 %).
     assert 0.80 < 1 - rows["FC4"].peak_ps[0] / rows["MO"].peak_ps[0] < 0.97
     assert rows["MO"].peak_3dof[0] > rows["FC3"].peak_3dof[0]
+
+
+def test_latency_model_tends_to_eq3_and_brackets_the_simulation():
+    w = 2 * np.pi * np.array([1.0, 2.0, 3.0])
+    z0 = fc.perceived_impedance_with_latency(w, fc.FC3, 0.0)
+    np.testing.assert_allclose(-z0.real / w**2, 0.004, rtol=1e-12)  # eq 3 exactly
+    b200 = float(np.mean(-fc.perceived_impedance_with_latency(w, fc.FC3, 1.5 / 200).real / w**2))
+    b1k = float(np.mean(-fc.perceived_impedance_with_latency(w, fc.FC3, 1.5 / 1000).real / w**2))
+    assert 0.004 < b1k < b200 < 0.0043  # latency raises the perceived inertia
+    sim1k = measured_inertia(fc.FC3, 1000.0, 1).inertia
+    assert sim1k == pytest.approx(b1k, rel=0.01)
+    # Under MO the model is the bare robot.
+    zmo = fc.perceived_impedance_with_latency(w, fc.MO, 0.0075)
+    np.testing.assert_allclose(zmo, -0.012 * w**2 + 0.055j * w + 2.254)

@@ -56,6 +56,7 @@ __all__ = [
     "control_torque",
     "perceived_dynamics",
     "perceived_inertia_theory",
+    "perceived_impedance_with_latency",
     "simulate_ps_axis",
 ]
 
@@ -162,6 +163,46 @@ def perceived_inertia_theory(
     """
     b_hat = robot_inertia if estimated_inertia is None else estimated_inertia
     return robot_inertia / (b_hat * force_gain)
+
+
+def perceived_impedance_with_latency(
+    omega,
+    condition: Condition,
+    latency: float,
+    robot: PSAxisParameters = PAPER_PS_AXIS,
+    estimates: PSAxisParameters = PAPER_PS_AXIS,
+) -> np.ndarray:
+    """Impedance ``Z = tau_user / q`` felt at ``omega``, linearised, with controller latency.
+
+    Eq 3 extended with the controller's latency ``tau`` (delay plus half a
+    zero-order-hold period), modelled as ``exp(-s tau)`` on the motor torque::
+
+        Z(s) = (B s^2 + b s + g - (b_hat s + g_hat) e^{-s tau}) / (1 + (B_hat K_P - 1) e^{-s tau})
+
+    (the gravity and friction compensation terms present only under GC/FC).
+    ``-Re Z / omega^2`` is the inertia a regression like eq 7 sees; at
+    ``tau = 0`` it is eq 3's ``B / (B_hat K_P)``.
+
+    Args:
+        omega: angular frequencies [rad/s], shape ``(...)``.
+        condition: MO, GC or FC.
+        latency: ``tau`` [s] (``(delay_steps + 1/2) / rate``).
+        robot: true PS dynamics.
+        estimates: controller's estimates.
+
+    Returns:
+        Complex impedance [N m/rad], shape ``(...)``.
+    """
+    s = 1j * np.asarray(omega, float)
+    e = np.exp(-s * latency)
+    comp = 0.0
+    if condition.gravity_compensation:
+        comp = comp + estimates.gravity
+    gain = 1.0
+    if condition.force_gain is not None:
+        comp = comp + estimates.damping * s
+        gain = 1.0 + (estimates.inertia * condition.force_gain - 1.0) * e
+    return (robot.inertia * s**2 + robot.damping * s + robot.gravity - comp * e) / gain
 
 
 @dataclass(frozen=True)
