@@ -194,3 +194,24 @@ def test_cli_quick_run_of_the_real_studies(tmp_path):
     assert "report:" in r.stdout
     print(f"reproduce --quick: {elapsed:.1f} s, studies "
           f"{ {k: e['status'] for k, e in metrics['studies'].items()} }")
+
+
+def test_report_scene_of_a_reaching_trial_has_every_estimate():
+    """The report's 3D view of a simulated trial: four arms, each on its own swivel angle."""
+    import numpy as np
+
+    from armposture.reaching import simulate_protocol
+    from armposture.report.reproduce import _reaching_trial_scene
+
+    scene = _reaching_trial_scene()
+    assert set(scene.postures) == {"measured", "criterion_1", "criterion_2", "combined"}
+    _, trials = simulate_protocol(0, n_subjects=1, repeats=1)
+    trial = trials[0]
+    arm = scene.arm
+    for name, q in scene.postures.items():
+        assert q.shape == (len(trial.time), 7), name
+        _, _, wrist = arm.joint_centres(q)
+        np.testing.assert_allclose(wrist, trial.wrist - trial.shoulder, atol=1e-9, err_msg=name)
+    np.testing.assert_allclose(arm.swivel(scene.postures["measured"]), trial.swivel, atol=1e-9)
+    spread = np.ptp(arm.swivel(scene.postures["criterion_1"]) - trial.swivel)
+    assert spread > 0  # a prediction, not a copy of the measurement

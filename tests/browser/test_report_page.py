@@ -50,15 +50,17 @@ def test_report_shows_every_figure_and_the_3d_scene(page, tmp_path):
     png = page.screenshot(path=str(tmp_path / "report.png"))
     std, colours = image_spread(png)
     assert std > 5 and colours > 50, (std, colours)
-    # the first 3D view: the Criterion I arm as drawn equals Pinocchio's FK
-    iframe = page.query_selector("iframe.scene")
+    # the still Criterion I view: the arm as drawn equals Pinocchio's FK
+    from armposture import load_exo_ul7
+
+    scene = next(sc for sc in _default_scenes(True)
+                 if all(np.ndim(q) == 1 for q in sc.postures.values()))
+    iframe = page.query_selector(f'iframe.scene[title="{scene.title}"]')
     iframe.scroll_into_view_if_needed()
     frame = iframe.content_frame()
     frame.wait_for_function("window.armposture_scene_ready === true", timeout=15000)
-    from armposture import load_exo_ul7
-
-    arm = load_exo_ul7("right")
-    q = _default_scenes(True)[0].postures["criterion_1"]
+    arm = scene.arm if scene.arm is not None else load_exo_ul7(scene.side)
+    q = scene.postures["criterion_1"]
     data = arm.model.createData()
     pin.forwardKinematics(arm.model, data, q)
     pin.updateFramePlacements(arm.model, data)
@@ -71,6 +73,9 @@ def test_report_shows_every_figure_and_the_3d_scene(page, tmp_path):
     for f in paths:
         np.testing.assert_allclose(got[f], data.oMf[arm.model.getFrameId(f)].translation,
                                    atol=1e-6, err_msg=f)
+    # every 3D view of the report is there, the simulated trial with all four estimates
+    titles = page.eval_on_selector_all("iframe.scene", "els => els.map(e => e.title)")
+    assert scene.title in titles and len(titles) >= 2
     shot = iframe.screenshot()
     assert image_spread(shot)[0] > 5
 

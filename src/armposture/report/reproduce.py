@@ -148,7 +148,8 @@ def _export_scene(scene: PostureScene, path: Path) -> None:
     from .. import load_exo_ul7
     from ..viz import ArmViewer
 
-    viewer = ArmViewer(load_exo_ul7(scene.side), serve=False)
+    viewer = ArmViewer(scene.arm if scene.arm is not None else load_exo_ul7(scene.side),
+                       serve=False)
     still = {k: np.asarray(v, float) for k, v in scene.postures.items()}
     moving = {k: v for k, v in still.items() if v.ndim == 2}
     for name, q in still.items():
@@ -161,11 +162,51 @@ def _export_scene(scene: PostureScene, path: Path) -> None:
     viewer.save_html(path, title=scene.title, caption=scene.caption)
 
 
+def _reaching_trial_scene() -> PostureScene:
+    """One simulated reaching trial: measured against Criterion I, II and combined.
+
+    Uses the reaching package's own simulation and estimators (subject 1, seed 0,
+    the first trial of the protocol), so the arms are what its statistics compare.
+    """
+    from .. import load_exo_ul7
+    from ..reaching import simulate_protocol
+    from ..reaching.study import estimate
+
+    subjects, trials = simulate_protocol(0, n_subjects=1, repeats=1)
+    subject, trial = subjects[0], trials[0]
+    swivels, notes = estimate([trial], [subject])
+    arm = load_exo_ul7("right", body_mass=subject.body_mass, height=subject.height,
+                       sex=subject.sex, upper_arm_length=subject.l1,
+                       forearm_length=subject.l2)
+    wrist = trial.wrist - trial.shoulder + arm.shoulder
+    names = {"measured": "measured", "criterion_one": "criterion_1",
+             "criterion_two": "criterion_2", "combined": "combined"}
+    postures = {}
+    for key, name in names.items():
+        phi = np.asarray(swivels.get(key, [np.full(len(wrist), np.nan)])[0], float)
+        if np.all(np.isfinite(phi)):
+            postures[name] = np.stack([np.asarray(arm.inverse(w, p, limits="ignore"), float)
+                                       for w, p in zip(wrist, phi, strict=True)])
+        else:
+            notes.append(f"{name} not drawn (no estimate at every sample)")
+    duration = float(trial.time[-1] - trial.time[0])
+    return PostureScene(
+        title=f"SIMULATED reaching trial: measured, Criterion I, II and combined "
+        f"(target {trial.spec.start} to {trial.spec.end})",
+        postures=postures, arm=arm, target=arm.shoulder + subject.mouth(),
+        fps=max((len(wrist) - 1) / duration, 1.0) if duration > 0 else 30.0,
+        caption=" ".join([f"simulated subject {subject.name} (armposture.reaching), played "
+                          "in real time.", *notes]),
+    )
+
+
 def _default_scenes(quick: bool) -> list[PostureScene]:
     """The 3D views made by the report itself when no study supplies postures.
 
-    Criterion I (:func:`armposture.criteria.criterion_one`, the closed form toward the
-    mouth target of :func:`armposture.criteria.mouth_target`) on the EXO-UL7 right arm
+    A simulated reaching trial with every estimate (:func:`_reaching_trial_scene`),
+    when the reaching package is there; then Criterion I
+    (:func:`armposture.criteria.criterion_one`, the closed form toward the mouth
+    target of :func:`armposture.criteria.mouth_target`) on the EXO-UL7 right arm
     of the default subject (1.75 m): one still posture next to the lowest elbow
     (``phi = 0``), and an animation along a straight reach from a rest position to a
     target in front of the shoulder.
@@ -201,7 +242,12 @@ def _default_scenes(quick: bool) -> list[PostureScene]:
         postures={"criterion_1": traj}, target=mouth, fps=frames / 2.0,
         caption="minimum-jerk straight wrist path; the elbow follows Criterion I",
     )
-    return [still, moving]
+    try:
+        return [_reaching_trial_scene(), still, moving]
+    except Exception as exc:  # noqa: BLE001 - reaching missing or changed: say so, go on
+        still.caption += (f" (the simulated reaching trial could not be shown: "
+                          f"{type(exc).__name__}: {exc})")
+        return [still, moving]
 
 
 def _prepare_destination(out: Path) -> None:
@@ -344,6 +390,7 @@ def _run_study(key: str, target, build: Path, quick: bool, bar) -> StudyOutcome:
 
 
 def _export_scenes(outcomes: list[StudyOutcome], build: Path, quick: bool) -> None:
+    t0 = time.perf_counter()
     scenes_dir = build / "scenes"
     supplied = [(o, s) for o in outcomes if o.section for s in o.section.scenes]
     if not supplied:
@@ -369,6 +416,8 @@ def _export_scenes(outcomes: list[StudyOutcome], build: Path, quick: bool) -> No
             outcome.error += f"\nscene {scene.title!r} not exported: {type(exc).__name__}: {exc}"
             continue
         outcome.scene_files.append((path.relative_to(build).as_posix(), scene.title))
+    if outcomes and outcomes[-1].key == "scene":
+        outcomes[-1].seconds = time.perf_counter() - t0
 
 
 def _make_readable(folder: Path) -> None:

@@ -55,6 +55,8 @@ class PostureScene:
         target: the virtual target (mouth) in the base frame, shape ``(3,)`` [m], or None.
         caption: one line saying what is shown.
         fps: frames per second of animations [1/s].
+        arm: the :class:`armposture.Arm` the angles are for (a subject's own segment
+            lengths); None takes ``armposture.load_exo_ul7(side)``.
     """
 
     title: str
@@ -63,6 +65,7 @@ class PostureScene:
     target: Any = None
     caption: str = ""
     fps: float = 30.0
+    arm: Any = None
 
 
 @dataclass
