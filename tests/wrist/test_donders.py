@@ -100,3 +100,22 @@ def test_nan_and_shape_errors():
         fit_donders(np.zeros((10, 2)))
     with pytest.raises(ShapeError):
         fit_donders(np.zeros(3))
+
+
+def test_torsion_on_surface_puts_the_rotation_on_eq9():
+    from armposture.exceptions import SingularConfigurationError
+    from armposture.wrist.donders import torsion_on_surface
+    from armposture.wrist.pointing import rotvec_with_torsion
+
+    rng = np.random.default_rng(6)
+    a, phi = rng.uniform(0, 0.6, 300), rng.uniform(-np.pi, np.pi, 300)
+    n = np.c_[np.cos(a), np.sin(a) * np.cos(phi), np.sin(a) * np.sin(phi)]
+    C = np.array([0.01, 0.05, -0.03, 0.4, -0.3, -0.2])
+    r = rotvec_with_torsion(n, torsion_on_surface(C, n))
+    np.testing.assert_allclose(r[:, 0], donders_surface(C, r[:, 1], r[:, 2]), atol=1e-15)
+    # Listing's plane (all C = 0) has zero torsion.
+    np.testing.assert_array_equal(torsion_on_surface(np.zeros(6), n), 0.0)
+    # A strongly curved surface can miss the torsion family of a direction (no real root).
+    up = np.array([[np.cos(0.5), 0.0, np.sin(0.5)]])
+    with pytest.raises(SingularConfigurationError):
+        torsion_on_surface([1.0, 0, 0, 0, 0, 5.0], up)
