@@ -43,8 +43,8 @@ def mouth_target(
 
     Example:
         >>> from armposture.criteria import mouth_target
-        >>> mouth_target(1.75).round(3)
-        array([-0.227,  0.081,  0.13 ])
+        >>> [round(float(v), 4) for v in mouth_target(1.75)]  # 1.75 x (-0.1295, 0.046, 0.074)
+        [-0.2266, 0.0805, 0.1295]
     """
     height = float(height)
     if not (0.5 < height < 2.5):
