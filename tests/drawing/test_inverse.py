@@ -40,17 +40,26 @@ def test_inverse_reaches_the_requested_plane_within_5_deg(arm, chi, psi):
     assert np.allclose(w.mean(axis=0), st_from_base([0.05, 0.32, -0.12]), atol=1e-3)
 
 
-def test_rules_alone_set_the_phases_by_the_paper(arm):
-    req = FigureRequest(0.0, 0.0, -60 * DEG, 0.05, [0.05, 0.32, -0.12])
+@pytest.mark.parametrize("chi,psi,sigma", [(0, 0, -60), (30, -20, -90), (-20, 15, -120)])
+def test_rules_alone_satisfy_eqs_a2_and_a3(arm, chi, psi, sigma):
+    req = FigureRequest(chi * DEG, psi * DEG, sigma * DEG, 0.05, [0.05, 0.32, -0.12])
     p = rule_parameters(req, arm.upper_arm_length, arm.forearm_length)
     assert float(p.delta2) == np.pi
-    assert np.cos(float(p.delta3) - (-60 * DEG + np.pi)) == pytest.approx(1.0)
-    # azimuth 0: delta1 solves eq A2, whose numerator then vanishes
-    num = (float(p.eta1) * np.sin(float(p.theta0)) * np.sin(float(p.eta0))
-           * np.sin(float(p.delta1))
-           + float(p.alpha1) * np.sin(float(p.beta0)) * np.sin(float(p.alpha0))
-           * np.sin(float(p.delta3)))
-    assert abs(num) < 1e-12
+    v = {n: float(getattr(p, n)) for n in ("theta0", "theta1", "eta0", "eta1", "beta0",
+                                           "beta1", "alpha0", "alpha1", "delta1", "delta3")}
+    s = np.sin
+    # eq A2, written out here independently of the module
+    num = (v["eta1"] * s(v["theta0"]) * s(v["eta0"]) * s(v["delta1"])
+           + v["alpha1"] * s(v["beta0"]) * s(v["alpha0"]) * s(v["delta3"]))
+    den = (v["eta1"] * s(v["theta0"]) * np.cos(v["eta0"]) * s(v["delta1"])
+           + v["alpha1"] * s(v["beta0"]) * np.cos(v["alpha0"]) * s(v["delta3"]))
+    assert np.degrees(abs(np.angle(np.exp(2j * (np.arctan2(num, den) - chi * DEG))))) / 2 < 0.5
+    # the exact motion of the rules alone is close to the request in this range
+    t = np.linspace(0.0, 1.0, 64, endpoint=False)
+    pl = plane_of_motion(t, wrist_trajectory(p, t, 1.0, arm.upper_arm_length,
+                                             arm.forearm_length), frame="st")
+    assert abs(np.degrees(pl.azimuth) - chi) < 5.0
+    assert abs(np.degrees(pl.elevation) - psi) < 5.0
 
 
 def test_joint_trajectory_reproduces_the_postures_of_eq14(arm):
@@ -95,3 +104,25 @@ def test_bad_requests():
         FigureRequest(0.0, 0.0, 0.0, 0.05, [0, 0.3])
     with pytest.raises(InputError):
         FigureRequest(np.nan, 0.0, 0.0, 0.05, [0, 0.3, -0.1])
+
+
+def test_postures_the_joint_limits_reject_are_flagged(arm):
+    req = FigureRequest(0.0, 0.0, -90 * DEG, 0.05, [0.10, -0.20, -0.30])
+    sol = solve_figure(req, arm.upper_arm_length, arm.forearm_length)
+    t = np.linspace(0.0, 1.0, 40, endpoint=False)
+    jt = joint_trajectory(arm, sol.parameters, t, 1.0)
+    assert 0.0 < jt.rejected_fraction <= 1.0
+    branches = arm.inverse_all(jt.wrist, jt.swivel)
+    assert np.array_equal(np.asarray(branches.within_limits).any(axis=-1), jt.within_limits)
+    assert not np.any(arm.within_limits(jt.q[~jt.within_limits]))
+    # the flagged rows still put the wrist where eq 14 does (limits disregarded)
+    _, _, w = arm.joint_centres(jt.q)
+    assert np.allclose(w, jt.wrist, atol=1e-9)
+
+
+def test_joint_trajectory_is_continuous_at_the_front(arm):
+    req = FigureRequest(0.0, -20 * DEG, -90 * DEG, 0.05, [0.05, 0.32, -0.12])
+    sol = solve_figure(req, arm.upper_arm_length, arm.forearm_length)
+    jt = joint_trajectory(arm, sol.parameters, np.linspace(0.0, 1.0, 60, endpoint=False), 1.0)
+    step = np.angle(np.exp(1j * np.diff(jt.q, axis=0, append=jt.q[:1])))
+    assert np.degrees(np.abs(step)).max() < 10.0

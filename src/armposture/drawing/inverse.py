@@ -6,12 +6,13 @@ plane) and centre, the sinusoid parameters of the second eq 15 are chosen **by t
 paper's rules** (:func:`rule_parameters`):
 
 1. ``beta`` and ``theta`` 180 degrees out of phase: ``delta2 = pi`` (kept exactly);
-2. slant from the phase of forearm yaw: ``delta3 = sigma + pi`` (the linearisation
-   of eq 14 about a frontal figure with ``delta2 = pi`` gives ``sigma = delta3 - pi``);
-3. azimuth from the yaw phases: ``delta1`` from the Appendix's eq A2, which is
-   linear in ``eta1 sin(theta0) sin(delta1)`` once the rest is fixed:
-   ``eta1 sin(theta0) sin(delta1) = alpha1 sin(beta0) sin(delta3) sin(chi - alpha0) /
-   sin(eta0 - chi)``, on the branch nearest to ``delta3`` (yaws in phase);
+2. and 3. slant from the phase of forearm yaw and azimuth from the yaw phases,
+   solved together: ``delta1`` and ``delta3`` such that eq A2 gives the azimuth and
+   the first-order wrist motion (eq 14 linearised at the mean posture) has the slant
+   in the requested plane, nearest to the pure rules ``delta3 = sigma + pi`` (the
+   frontal-plane linearisation without arm yaw gives ``sigma = delta3 - pi``) and
+   yaws in phase. Eq A2 is linear in ``eta1 sin(theta0) sin(delta1)``; where it needs
+   more arm yaw than the first guess gives, ``eta1`` is raised;
 4. planar elevation through ``theta0, theta1, beta0, beta1``: the ratio
    ``beta1 / theta1`` solved from eq A3 (with the exact ``b_z`` of eq A1);
 5. the means from the centre: the posture of the centre with a mean swivel angle
@@ -217,14 +218,61 @@ def _rules_at_swivel(request: FigureRequest, l1: float, l2: float,
     x["delta1"] = x["delta3"]  # yaws in phase: the frontal plane
     ratios = np.geomspace(0.05, 20.0, 120)
     miss = np.inf
-    for _ in range(3):  # A2 and A3 depend on each other weakly: a few sweeps
-        _a2_apply(x, request.azimuth)
+    _a2_apply(x, request.azimuth)  # may raise eta1 where A2 needs more arm yaw
+    for _ in range(3):  # the rules depend on each other weakly: a few sweeps
+        x["delta1"], x["delta3"] = _yaw_phases(x, request, l1, l2)
         vals = _a3_tan_psi(dict(x, theta1=amp / np.sqrt(ratios), beta1=amp * np.sqrt(ratios)))
         err = np.abs(np.arctan(vals) - request.elevation)
         k = int(np.argmin(err))
         miss = float(err[k])
         x["theta1"], x["beta1"] = amp / np.sqrt(ratios[k]), amp * np.sqrt(ratios[k])
     return x, miss
+
+
+_GRID = np.deg2rad(np.arange(0.0, 360.0, 5.0))
+
+
+def _yaw_phases(x: dict[str, float], request: FigureRequest, l1: float,
+                l2: float) -> tuple[float, float]:
+    """Rules 2 and 3 together: the yaw lags that give the azimuth (eq A2) and slant.
+
+    Over a 5-degree grid of ``(delta1, delta3)``, refined to 0.5 degree: the azimuth
+    of eq A2 (the leading order of eq A1 with ``delta2 = pi``) and the slant of the first-order
+    wrist motion (eq 14 linearised at the mean posture, all four modulations, in the
+    requested plane by eq 13a); the pair that matches both, nearest to the pure
+    rules (``delta3 = sigma + pi``, yaws in phase), is kept.
+    """
+    s, c = np.sin, np.cos
+    th, et, be, al = x["theta0"], x["eta0"], x["beta0"], x["alpha0"]
+    jac = np.array([
+        [l1 * c(th) * c(et), -l1 * s(th) * s(et), l2 * c(be) * c(al), -l2 * s(be) * s(al)],
+        [l1 * c(th) * s(et), l1 * s(th) * c(et), l2 * c(be) * s(al), l2 * s(be) * c(al)],
+        [-l1 * s(th), 0.0, l2 * s(be), 0.0]])
+    rot = primed_from_st(request.azimuth, request.elevation)
+
+    def score(d1: np.ndarray, d3: np.ndarray) -> np.ndarray:
+        # eq A2: the horizontal components of b (common positive factors dropped)
+        e = x["eta1"] * s(th) * s(d1)
+        f = x["alpha1"] * s(be) * s(d3)
+        chi = np.arctan2(e * s(et) + f * s(al), e * c(et) + f * c(al))
+        chi_miss = np.abs(np.angle(np.exp(2j * (chi - request.azimuth)))) / 2.0
+        wrist = (jac[:, 0] * x["theta1"] - jac[:, 2] * x["beta1"]
+                 + jac[:, 1] * (x["eta1"] * np.exp(-1j * d1))[..., None]
+                 + jac[:, 3] * (x["alpha1"] * np.exp(-1j * d3))[..., None])
+        sigma = slant_from_fundamentals(wrist, rot)
+        sigma_miss = np.abs(np.angle(np.exp(1j * (sigma - request.slant))))
+        pure3 = np.abs(np.angle(np.exp(1j * (d3 - request.slant - np.pi))))
+        pure1 = np.abs(np.angle(np.exp(1j * (d1 - d3))))
+        return chi_miss + sigma_miss + 1e-3 * (pure3 + pure1)
+
+    coarse = score(_GRID[:, None], _GRID[None, :])
+    i, j = np.unravel_index(int(np.argmin(coarse)), coarse.shape)
+    fine = np.deg2rad(np.arange(-5.0, 5.01, 0.5))
+    f1 = _GRID[i] + fine[:, None]
+    f3 = _GRID[j] + fine[None, :]
+    local = score(f1, f3)
+    k, m = np.unravel_index(int(np.argmin(local)), local.shape)
+    return float(f1[k, 0] % (2 * np.pi)), float(f3[0, m] % (2 * np.pi))
 
 
 def _a2_apply(x: dict[str, float], chi: float) -> None:
@@ -270,7 +318,7 @@ def rule_parameters(
     l1, l2 = float(upper_arm_length), float(forearm_length)
     sign = -1.0 if request.side == "right" else 1.0
     if mean_swivel is None:
-        grid = sign * np.linspace(-0.4, 1.6, 21)
+        grid = sign * np.linspace(-0.4, 1.6, 11)
         grid = grid[np.argsort(np.abs(grid - sign * 0.5))]  # the default first
         cands = [_rules_at_swivel(request, l1, l2, float(phi)) for phi in grid]
         close = [c for c in cands if c[1] < np.deg2rad(0.5)]
@@ -459,9 +507,14 @@ def joint_trajectory(
     swivel = np.asarray(armposture.swivel_angle(shoulder, elbow, wrist))
     sols = arm.inverse_all(wrist, swivel)
     ok = np.asarray(sols.within_limits).any(axis=-1)
-    q = np.asarray(arm.inverse(wrist, swivel, limits="ignore"))
-    if np.any(ok):
-        q[ok] = arm.inverse(wrist[ok], swivel[ok])
+    # one branch along the whole figure: each sample takes the branch closest to the
+    # previous one (the first: the default branch), inside the limits where one is
+    q = np.empty((wrist.shape[0], arm.nq))
+    previous = None
+    for i in range(wrist.shape[0]):
+        q[i] = arm.inverse(wrist[i], float(swivel[i]), q_reference=previous,
+                           limits="raise" if ok[i] else "ignore")
+        previous = q[i]
     return JointTrajectory(np.asarray(time, float), q, swivel, wrist, elbow, ok)
 
 
@@ -493,6 +546,8 @@ CENTRES: dict[str, tuple[float, float, float]] = {
     "high lateral": (0.25, 0.25, 0.20),
     "across the body": (-0.25, 0.30, -0.05),
     "near full reach": (0.05, 0.49, 0.0),
+    "behind the trunk": (0.10, -0.20, -0.30),
+    "far lateral": (0.45, 0.0, 0.10),
     "out of reach": (0.05, 0.56, 0.0),
 }
 
@@ -570,6 +625,7 @@ def run_inverse_study(out_dir: Path, *, quick: bool = False, side: Side = "right
             theta1_deg=np.rad2deg(float(s.parameters.theta1)),
             beta1_deg=np.rad2deg(float(s.parameters.beta1)),
             rejected_by_limits=jt.rejected_fraction,
+            max_joint_step_deg=_max_step_deg(jt.q[:, :4]),
             swivel_min_deg=np.rad2deg(jt.swivel.min()), swivel_max_deg=np.rad2deg(jt.swivel.max()))
         rows.append(row)
     keys = list(dict.fromkeys(k for r in rows for k in r))
@@ -598,6 +654,8 @@ def run_inverse_study(out_dir: Path, *, quick: bool = False, side: Side = "right
         "inverse_rules_within_5deg_high": float(np.mean(sel(high, "rules_plane_error_deg") < 5)),
         "inverse_requests_with_limit_rejections": float(np.sum(sel(lambda r: True,
                                                         "rejected_by_limits") > 0)),
+        "inverse_max_joint_step_front_deg": float(np.max(sel(
+            lambda r: r["centre"] == "front", "max_joint_step_deg"))),
         "inverse_out_of_reach_failed": float(sum(1 for r in rows if r["centre"] == "out of reach"
                                                  and r["status"] != "ok")),
         "inverse_out_of_reach_requests": float(sum(1 for r in rows
@@ -643,6 +701,12 @@ def run_inverse_study(out_dir: Path, *, quick: bool = False, side: Side = "right
     return InverseStudy(rows, m, comps, figures, {
         "inverse: requested vs achieved planes": table, "inverse summary (JSON)": atomic,
         "inverse: example EXO-UL7 joint trajectory": joints})
+
+
+def _max_step_deg(q: np.ndarray) -> float:
+    """Largest change of a joint angle between consecutive samples, the cycle closed."""
+    step = np.diff(q, axis=0, append=q[:1])
+    return float(np.rad2deg(np.max(np.abs(np.angle(np.exp(1j * step))))))
 
 
 def plot_inverse(rows: list[dict[str, Any]], path: Path) -> Path:
