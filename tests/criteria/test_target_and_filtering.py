@@ -59,3 +59,21 @@ def test_filter_errors():
     p2[3, 1] = np.nan
     with pytest.raises(NonFiniteError, match="sample 3"):
         smooth_trajectory(t, p2)
+
+
+def test_target_from_the_head_markers_of_a_real_recording(shared_data):
+    """Tennis serve (Plug-in-Gait): the head centre is 15-30 cm from the right acromion."""
+    from armposture.mocap.c3d import read_c3d
+
+    path = shared_data / "kineticstoolkit" / "kinematics_tennis_serve.c3d"
+    if not path.is_file():
+        pytest.skip(f"{path} not present")
+    rec = read_c3d(path)
+    head = ["LFHD", "RFHD", "LBHD", "RBHD"]
+    target = target_from_head_markers(rec.markers, head, rec.markers["RSHO"])
+    assert target.shape == (rec.n_frames, 3)
+    distance = np.linalg.norm(target, axis=1)
+    assert 0.12 < distance.min() and distance.max() < 0.35
+    # the head is medial of the right shoulder: closer to the left acromion's side
+    to_left = np.linalg.norm(rec.markers["LSHO"] - rec.markers["RSHO"], axis=1)
+    assert np.all(distance < to_left)
