@@ -106,3 +106,15 @@ def test_filter_none_accepts_irregular_time(arm):
     t[5] += 0.003
     res = criterion_two(arm, t, w, -0.3, config=replace(cfg, filter_method="none"))
     assert np.allclose(res.wrist, w)
+
+
+def test_left_arm_is_the_mirror_image(arm):
+    import armposture
+
+    left = armposture.load_exo_ul7("left")
+    t, w = minimum_jerk([0.15, 0.25, -0.25], [-0.05, 0.40, 0.05], duration=0.4)
+    mirror = np.array([-1.0, 1.0, 1.0])
+    right = criterion_two(arm, t, w, -0.3)
+    res = criterion_two(left, t, w * mirror, 0.3)
+    assert np.allclose(res.swivel, -right.swivel, atol=1e-9)
+    assert res.total_work == pytest.approx(right.total_work, rel=1e-9)
