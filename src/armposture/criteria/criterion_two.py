@@ -81,9 +81,12 @@ def joint_work(torque_start: Any, torque_end: Any, delta_q: Any) -> np.ndarray:
     dq = np.asarray(delta_q, dtype=np.float64)
     same = t0 * t1 >= 0.0
     w_same = 0.5 * (t0 + t1) * dq
-    with np.errstate(invalid="ignore", divide="ignore"):
-        h = np.abs(t0) * np.abs(dq) / np.abs(t1 - t0)  # only used where t0 t1 < 0: t1 != t0
-        w_cross = 0.5 * (np.abs(dq) - h) * t1 - 0.5 * h * t0
+    adq = np.abs(dq)
+    den = np.abs(t1 - t0)
+    # h is only used where t0 t1 < 0, so that t1 != t0 there
+    h = np.divide(np.abs(t0) * adq, den, out=np.zeros(np.broadcast(t0, t1, dq).shape),
+                  where=den > 0.0)
+    w_cross = 0.5 * (adq - h) * t1 - 0.5 * h * t0
     return np.where(same, w_same, w_cross)
 
 
