@@ -2,9 +2,9 @@
 
 Drives Debian's Chromium headless through playwright (no browser download):
 
-* ``viewer.png``: the offline meshcat page of one wrist position, with the Criterion I
-  posture toward the mouth, the lowest elbow (phi = 0) and a laterally raised elbow,
-  their elbow circle, the swivel angle and the manipulability ellipsoid;
+* ``viewer.png``: the offline meshcat page of the end posture of the report's simulated
+  reaching trial: measured, Criterion I, Criterion II and combined, with the elbow
+  circle, the swivel angle, the manipulability ellipsoid and the mouth target;
 * ``report.png``: the top of ``index.html`` of ``armposture reproduce --quick``.
 
 The PNGs are reduced to 256 colours to stay small (< 300 KB).
@@ -19,8 +19,6 @@ import io
 import math
 import tempfile
 from pathlib import Path
-
-import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -41,29 +39,27 @@ def _small_png(png: bytes, path: Path, crop_height: int | None = None) -> Path:
 
 
 def viewer_scene(path: Path) -> Path:
-    """Write the offline page shown in ``viewer.png``."""
-    from armposture import load_exo_ul7
-    from armposture.criteria import criterion_one, mouth_target
-    from armposture.viz import ArmViewer, PostureStyle
+    """Write the offline page shown in ``viewer.png``.
 
-    arm = load_exo_ul7("right")
-    mouth = arm.shoulder + mouth_target(1.75, "right")
-    reach = arm.upper_arm_length + arm.forearm_length
-    wrist = arm.shoulder + 0.8 * reach * np.array([0.3, 0.8, -0.52]) / np.linalg.norm(
-        [0.3, 0.8, -0.52])
-    phi = float(criterion_one(arm.shoulder, wrist, mouth))
-    viewer = ArmViewer(arm, serve=False)
-    viewer.add_posture("lowest_elbow", arm.inverse(wrist, 0.0, limits="ignore"),
-                       style=PostureStyle("lowest elbow (phi = 0)", 0x3C3C3C))
-    viewer.add_posture("criterion_1", arm.inverse(wrist, phi, limits="ignore"),
-                       elbow_circle=True, swivel=True, manipulability=True)
-    viewer.add_posture("raised", arm.inverse(wrist, math.radians(-110), limits="ignore"),
-                       style=PostureStyle("elbow raised (phi = -110 deg)", 0xFF7F0E))
-    viewer.add_target(mouth)
+    The end posture of the report's simulated reaching trial (subject S1, seed 0):
+    measured against Criterion I, Criterion II and their combination, with the
+    measured arm's elbow circle and swivel angle, Criterion I's manipulability
+    ellipsoid, and the mouth target.
+    """
+    from armposture.report.reproduce import _reaching_trial_scene
+    from armposture.viz import ArmViewer
+
+    scene = _reaching_trial_scene()
+    viewer = ArmViewer(scene.arm, serve=False)
+    for name, q in scene.postures.items():
+        viewer.add_posture(name, q[-1], elbow_circle=name == "measured",
+                           swivel=name == "measured", manipulability=name == "criterion_1")
+    viewer.add_target(scene.target)
+    swivel = {n: math.degrees(float(scene.arm.swivel(q[-1]))) for n, q in scene.postures.items()}
     return viewer.save_html(
-        path, title="armposture view: EXO-UL7 right arm",
-        caption=f"Criterion I swivel angle {math.degrees(phi):.0f} deg toward the mouth; "
-        "elbow circle, swivel sector and manipulability ellipsoid")
+        path, title="armposture view: measured against the criteria",
+        caption="SIMULATED reach, end posture; swivel " + ", ".join(
+            f"{n.replace('_', ' ')} {v:.0f} deg" for n, v in swivel.items()))
 
 
 def main(argv=None, page=None):

@@ -316,14 +316,13 @@ class ArmViewer:
             self._draw_arm_geometry(node, st)
         for j, placement in enumerate(self._placements(q)[1:], start=1):
             node["joints"][self.model.names[j]].set_transform(placement)
-        tip = self._tip_position(q)
         label = node["label"]
         if first:
             label.set_object(
                 g.Mesh(_PlaneGeometry(0.16, 0.16), _text_material(st.label))
             )
         # The label plane stands in the x-z plane (facing the viewer in front, -y).
-        label.set_transform(_homogeneous(_FACING_FRONT, tip + self._label_offset(name)))
+        label.set_transform(_homogeneous(_FACING_FRONT, self._label_position(name, q)))
         if elbow_circle:
             self.show_elbow_circle(name)
         if swivel:
@@ -331,10 +330,22 @@ class ArmViewer:
         if manipulability:
             self.show_manipulability(name)
 
-    def _label_offset(self, name: str) -> np.ndarray:
-        """Where a posture's label sits below its hand: staggered so labels do not overlap."""
+    def _label_position(self, name: str, q: np.ndarray) -> np.ndarray:
+        """Where a posture's label sits [m].
+
+        Next to the elbow, pushed out from the shoulder-wrist axis (the elbows of the
+        postures differ, their wrists often coincide); below the last joint for models
+        without shoulder, elbow and wrist frames. Staggered downwards by posture.
+        """
         index = list(self._postures).index(name) if name in self._postures else 0
-        return np.array([0.0, 0.0, -0.06 - 0.045 * index])
+        if len(self._frames) >= 3:
+            s, e, w = self._sew(q)
+            n = (w - s) / max(np.linalg.norm(w - s), 1e-9)
+            radial = (e - s) - np.dot(e - s, n) * n
+            norm = np.linalg.norm(radial)
+            out = radial / norm if norm > 1e-6 else np.array([0.0, 0.0, -1.0])
+            return e + 0.07 * out + np.array([0.0, 0.0, -0.035 * index])
+        return self._tip_position(q) + np.array([0.0, 0.0, -0.06 - 0.045 * index])
 
     def _tip_position(self, q: np.ndarray) -> np.ndarray:
         if self._frames:
@@ -570,7 +581,7 @@ class ArmViewer:
                         frame[self.model.names[j]].set_transform(placement)
                 with anim.at_frame(self._root["postures"][name], i) as frame:
                     frame["label"].set_transform(_homogeneous(
-                        _FACING_FRONT, self._tip_position(traj[i]) + self._label_offset(name)))
+                        _FACING_FRONT, self._label_position(name, traj[i])))
                 ann = self._root["annotations"][name]
                 if elbow_circle and len(self._frames) >= 3:
                     centre, u, v, n, radius, _ = self._circle_geometry(traj[i])
@@ -691,8 +702,9 @@ def _text_material(text: str):
 
     texture = g.GenericTexture({"type": "_text", "text": text, "font_size": 56,
                                 "font_face": "sans-serif"})
+    # alphaTest drops the transparent pixels, so the blank part of the plane hides nothing
     return g.MeshPhongMaterial(map=texture, transparent=True, color=0xFFFFFF,
-                               needsUpdate=True)
+                               needsUpdate=True, alphaTest=0.3)
 
 
 def _plane_geometry_cls():
