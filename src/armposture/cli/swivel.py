@@ -15,7 +15,8 @@ of Criterion II, and ``--fit-weight`` fits the combined weight to the measured
 swivel angles.
 
 Output: one row per input row, ``time,swivel_rad,q1,...,q7`` [s, rad], written
-atomically.
+atomically. Parameters (target proportions, elbow choice, filter, search grid,
+weight) come from ``criteria/*.toml``.
 """
 
 from __future__ import annotations
@@ -111,16 +112,26 @@ def run(args: argparse.Namespace) -> int:
         criterion_two,
         fit_weight,
         load_combined,
+        load_criterion_one,
         mouth_target,
     )
     from ..criteria.filtering import check_time
     from ..criteria.swivel_fan import postures
-    from ..exceptions import InputError
+    from ..exceptions import ConfigError, InputError
     from ..io_utils import atomic_write
 
     data = _read(args.input)
     t = check_time(data["time"])
     arm = load_exo_ul7(args.side, body_mass=args.mass, height=args.height)
+    cfg = load_criterion_one()
+    if not np.allclose(cfg.reference, arm.reference):
+        raise ConfigError(
+            f"{cfg.source}: key 'swivel.reference' = {list(cfg.reference)} differs from the arm "
+            f"model's swivel reference {arm.reference.tolist()}; the swivel angle must have one "
+            "definition."
+        )
+    lengths = dict(elbow=cfg.elbow_choice, upper_arm_length=arm.upper_arm_length,
+                   forearm_length=arm.forearm_length)
     wrist = data["wrist"]
     if "shoulder" in data:
         wrist = wrist - data["shoulder"] + arm.shoulder
@@ -131,9 +142,7 @@ def run(args: argparse.Namespace) -> int:
             raise InputError("elbow columns need the shoulder columns too.")
         measured = np.asarray(swivel_angle(data["shoulder"], data["elbow"], data["wrist"],
                                            arm.reference))
-    one = criterion_one(arm.shoulder, wrist, target, arm.reference,
-                        upper_arm_length=arm.upper_arm_length,
-                        forearm_length=arm.forearm_length)
+    one = criterion_one(arm.shoulder, wrist, target, arm.reference, **lengths)
     wrist_used = wrist
     if args.criterion == "one":
         swivel = one
@@ -149,7 +158,7 @@ def run(args: argparse.Namespace) -> int:
         swivel = res.swivel
         if args.criterion == "combined":
             # Criterion I on the same (smoothed) wrist positions as Criterion II
-            one = criterion_one(arm.shoulder, res.wrist, target, arm.reference)
+            one = criterion_one(arm.shoulder, res.wrist, target, arm.reference, **lengths)
             weight = args.weight if args.weight is not None else load_combined().weight
             if args.fit_weight:
                 if measured is None:
