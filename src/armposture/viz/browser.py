@@ -36,6 +36,7 @@ CHROMIUM_FLAGS: tuple[str, ...] = (
     "--disable-component-update",
     "--disable-sync",
     "--no-first-run",
+    "--disable-dev-shm-usage",  # containers often have a small /dev/shm
 )
 
 _CANDIDATES = ("/usr/bin/chromium", "/usr/bin/chromium-browser")
