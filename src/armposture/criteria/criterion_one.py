@@ -43,6 +43,7 @@ arm model, so the closed form is checked against the real kinematic chain.
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -198,11 +199,8 @@ def _check_target(fu, fv, gx, gy, gz, scale) -> None:
 
 
 def _shoulder_wrist(arm, data, wrist_frame: int):
-    import pinocchio as pin  # noqa: F401  (data filled by the caller)
-
-    s = data.oMi[1].translation.copy()
-    w = data.oMf[wrist_frame].translation.copy()
-    return s, w
+    """Shoulder centre (the arm's) and wrist centre (Pinocchio data, placements updated)."""
+    return np.asarray(arm.shoulder, dtype=float), data.oMf[wrist_frame].translation.copy()
 
 
 def manipulability_projection(
@@ -256,6 +254,7 @@ def _skew(r: np.ndarray) -> np.ndarray:
     return np.array([[0.0, -r[2], r[1]], [r[2], 0.0, -r[0]], [-r[1], r[0], 0.0]])
 
 
+@dataclass(frozen=True, repr=False)
 class BruteForceResult:
     """What :func:`criterion_one_brute_force` found.
 
@@ -263,15 +262,15 @@ class BruteForceResult:
         swivel: best swivel angle per wrist [rad], shape ``(...)``.
         value: the maximised objective at ``swivel`` [m], shape ``(...)``.
         grid: the swivel grid searched [rad], shape ``(N,)``.
-        values: objective on the grid, shape ``(..., N)`` [m] (NaN where a grid
-            point was outside the feasible set when ``feasible_only``).
+        values: signed projection ``u1 . (P_m - W)`` on the grid, shape ``(..., N)``
+            [m] (NaN where a grid point was outside the joint limits with
+            ``feasible_only``).
     """
 
-    def __init__(self, swivel, value, grid, values):
-        self.swivel = swivel
-        self.value = value
-        self.grid = grid
-        self.values = values
+    swivel: np.ndarray
+    value: np.ndarray
+    grid: np.ndarray
+    values: np.ndarray
 
     def __repr__(self) -> str:
         return f"BruteForceResult(swivel shape {np.shape(self.swivel)}, {len(self.grid)} grid)"
