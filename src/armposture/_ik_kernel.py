@@ -202,12 +202,17 @@ def elbow_cosine(ch: Chain, d2):
     return (d2 - ch.el_a) / rho
 
 
-def elbow_angle(xp, ch: Chain, x, sign):
-    """Elbow joint angle from the checked cosine argument ``x`` (``|x| <= 1``).
+def elbow_half_angle(xp, x):
+    """``acos(x)`` as ``atan2(sqrt(1 - x^2), x)``, for the checked ``|x| <= 1``."""
+    return xp.atan2(xp.sqrt(1.0 - x * x), x)
 
-    ``sign`` (+1 or -1) picks the root: the elbow branch.
+
+def elbow_angle(ch: Chain, half, sign):
+    """Elbow joint angle ``atan2(c, b) + sign * acos(x)``.
+
+    ``sign`` (+1/-1) is the elbow branch, ``half`` the value of
+    :func:`elbow_half_angle`.
     """
-    half = xp.atan2(xp.sqrt(1.0 - x * x), x)
     return ch.el_phase + sign * half
 
 

@@ -260,6 +260,10 @@ class Arm:
         self._mid = 0.5 * (self._lo + self._hi)
         self._half = np.maximum(0.5 * (self._hi - self._lo), 1e-6)
         self._mid_t = tuple(float(v) for v in self._mid)
+        self._tail = [0.0] * (self.model.nq - 4)  # wrist joints without hand rotation
+        self._tail_within = all(
+            self._lo[j] - LIMIT_TOLERANCE <= 0.0 <= self._hi[j] + LIMIT_TOLERANCE
+            for j in range(4, self.model.nq))
         self._ref_t = tuple(float(v) for v in self.reference)
         l1, l2 = self._chain.upper_arm_length, self._chain.forearm_length
         self._reach_lo = abs(l1 - l2) * (1.0 - GEOMETRY_TOLERANCE)
@@ -430,13 +434,14 @@ class Arm:
         ca = ca * (ca * ca <= 1.0) + 1.0 * (ca > 1.0) - 1.0 * (ca < -1.0)
         xc = x * (x * x <= 1.0) + 1.0 * (x > 1.0) - 1.0 * (x < -1.0)
         ex, ey, ez = _elbow_kernel(xp, f, s[0], s[1], s[2], l1, ca, cphi, sphi)
+        half = K.elbow_half_angle(xp, xc)
         w3 = ch.axes[2]
         lo, hi = self._lo_t, self._hi_t
         per_elbow = {}
         qs, stretch, lks, g2s, lkw, g2w = [], [], [], [], [], []
         for se, ss, sw in branches:
             if se not in per_elbow:
-                q4 = K.elbow_angle(xp, ch, xc, float(se))
+                q4 = K.elbow_angle(ch, half, float(se))
                 e, fr, st = K.shoulder_frames(xp, ch, q4, wx, wy, wz, ex, ey, ez)
                 rc = K.apply_r(e, fr, w3)
                 rt = K.apply_r(e, fr, ch.t_shoulder)
@@ -499,11 +504,12 @@ class Arm:
         tol = LIMIT_TOLERANCE
         check = limits == "raise"
         mid, half = self._mid_t, self._half_t
-        nq = self.nq
-        tail = [0.0] * (nq - 4)
+        if check and not self._tail_within:
+            return None
         best, best_cost = None, math.inf
+        acos_x = K.elbow_half_angle(_SC, xc)
         for se in (1.0, -1.0):
-            q4_raw = K.elbow_angle(_SC, ch, xc, se)
+            q4_raw = K.elbow_angle(ch, acos_x, se)
             q4 = _wrap_into(_SC, q4_raw, lo[3], hi[3])
             if check and not lo[3] - tol <= q4 <= hi[3] + tol:
                 continue
@@ -525,22 +531,22 @@ class Arm:
                                   and lo[1] - tol <= q[1] <= hi[1] + tol
                                   and lo[2] - tol <= q[2] <= hi[2] + tol):
                     continue
-                q += tail
-                cost = 0.0
                 if q_reference is None:
-                    for j in range(nq):
-                        z = (q[j] - mid[j]) / half[j]
-                        cost += z * z
+                    z0 = (q[0] - mid[0]) / half[0]
+                    z1 = (q[1] - mid[1]) / half[1]
+                    z2 = (q[2] - mid[2]) / half[2]
+                    z3 = (q4 - mid[3]) / half[3]
+                    cost = z0 * z0 + z1 * z1 + z2 * z2 + z3 * z3  # the zero tail is common
                 else:
-                    for j in range(nq):
+                    cost = 0.0
+                    for j in range(4):
                         dv = (q[j] - q_reference[j] + math.pi) % TWO_PI - math.pi
                         cost += dv * dv
-                if check and nq > 4 and not all(
-                        lo[j] - tol <= 0.0 <= hi[j] + tol for j in range(4, nq)):
-                    continue
                 if cost < best_cost:
                     best, best_cost = q, cost
-        return None if best is None else np.array(best)
+        if best is None:
+            return None
+        return np.array(best + self._tail)
 
     def _scalar_ok(self, diag) -> bool:
         """Fast check of the scalar diagnostics.

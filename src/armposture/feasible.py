@@ -174,7 +174,7 @@ def _one(arm: Arm, wrist: np.ndarray, hand: np.ndarray | None) -> SwivelSet:
     lims = list(zip(arm.lower_limits, arm.upper_limits, strict=True))
     cuts: list[float] = [-math.pi, math.pi]
     for se in (1.0, -1.0):
-        q4 = float(K.elbow_angle(BATCH, ch, xc, se))
+        q4 = float(K.elbow_angle(ch, K.elbow_half_angle(BATCH, xc), se))
         e, fr, _ = K.shoulder_frames(BATCH, ch, q4, *wrist, *elbow0)
         e_m = np.array(e, float)  # rows e1, e2, e3
         f_m = np.array(fr, float)
