@@ -32,6 +32,8 @@ def test_report_section_quick(tmp_path):
     quantities = [c.quantity for c in sec.comparisons]
     assert any("180 deg out of phase" in q for q in quantities)
     assert sec.metrics["inverse_max_plane_error_low_deg"] < 5.0
+    (scene,) = sec.scenes
+    assert scene.postures["drawing"].shape == (120, 7)
     data = json.loads((tmp_path / "drawing_metrics.json").read_text())
     assert data["ranges_deg"]["beta1"] == [3.0, 30.0]
 

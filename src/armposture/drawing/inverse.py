@@ -531,6 +531,8 @@ class InverseStudy:
         comparisons: report comparisons.
         figures: PNG paths with captions.
         tables: caption to path.
+        example: the EXO-UL7 joint trajectory of the example circle (chi = 20,
+            Psi = -20 deg, period 1.2 s, 120 samples).
     """
 
     rows: list[dict[str, Any]]
@@ -538,6 +540,7 @@ class InverseStudy:
     comparisons: list[Comparison] = field(default_factory=list)
     figures: list[tuple[Path, str]] = field(default_factory=list)
     tables: dict[str, Path] = field(default_factory=dict)
+    example: JointTrajectory | None = None
 
 
 #: Centres of the requested figures, right arm, base frame [m] (x mirrored for the left).
@@ -700,7 +703,7 @@ def run_inverse_study(out_dir: Path, *, quick: bool = False, side: Side = "right
                         zip(jt.time, jt.q, jt.swivel, jt.within_limits, strict=True)])
     return InverseStudy(rows, m, comps, figures, {
         "inverse: requested vs achieved planes": table, "inverse summary (JSON)": atomic,
-        "inverse: example EXO-UL7 joint trajectory": joints})
+        "inverse: example EXO-UL7 joint trajectory": joints}, example=jt)
 
 
 def _max_step_deg(q: np.ndarray) -> float:

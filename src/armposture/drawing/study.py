@@ -535,7 +535,17 @@ def report_section(out_dir: Path, *, quick: bool, progress: Progress | None = No
         "parameters for requested planes by the paper's rules and maps them to EXO-UL7 "
         "joint trajectories."
     )
+    scenes = []
+    if inv.example is not None:
+        from ..report import PostureScene
+
+        scenes.append(PostureScene(
+            title="EXO-UL7 drawing a circle (chi = 20, Psi = -20 deg)",
+            postures={"drawing": inv.example.q}, side="right",
+            caption="joint angles from the inverse: the paper's rules refined, swivel-angle "
+                    "IK, one branch along the figure; period 1.2 s",
+            fps=100.0))
     return Section(key="drawing", title="Drawing movements (Soechting and Terzuolo 1986)",
                    summary=summary, figures=sr.figures + inv.figures,
                    tables={**sr.tables, **inv.tables}, comparisons=comparisons,
-                   metrics={k: float(v) for k, v in metrics.items()})
+                   metrics={k: float(v) for k, v in metrics.items()}, scenes=scenes)
