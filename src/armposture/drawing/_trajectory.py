@@ -82,14 +82,28 @@ def check_time_values(time: Any, values: Any, name: str, width: int | None) -> t
     return t, v
 
 
+#: Most cycles :func:`count_cycles` considers in a recording of non-uniform samples.
+MAX_COUNTED_CYCLES = 256
+
+
 def count_cycles(time: np.ndarray, values: np.ndarray, span: float) -> int:
-    """Whole cycles in ``span``: the harmonic of the span with the most power."""
+    """Whole cycles in ``span``: the harmonic of the span with the most power.
+
+    Uniform samples use the FFT; non-uniform ones a direct Fourier sum over at most
+    :data:`MAX_COUNTED_CYCLES` harmonics (pass ``cycles`` for longer recordings).
+    """
     n = values.shape[0]
-    kmax = max(1, n // 4)
-    k = np.arange(1, kmax + 1)
-    phase = np.exp(-2j * np.pi * np.outer(k, time - time[0]) / span)  # (K, n)
     centred = values - values.mean(axis=0)
-    power = np.sum(np.abs(phase @ centred) ** 2, axis=1)
+    dt = np.diff(time)
+    if np.ptp(dt) <= UNIFORM_RTOL * dt.mean():
+        power = np.sum(np.abs(np.fft.rfft(centred, axis=0)[1:]) ** 2, axis=1)
+        return int(np.argmax(power[: max(1, n // 4)]) + 1)
+    k = np.arange(1, min(max(1, n // 4), MAX_COUNTED_CYCLES) + 1)
+    power = np.zeros(k.size)
+    for start in range(0, k.size, 32):  # bounded memory: 32 harmonics at a time
+        kk = k[start:start + 32]
+        phase = np.exp(-2j * np.pi * np.outer(kk, time - time[0]) / span)
+        power[start:start + 32] = np.sum(np.abs(phase @ centred) ** 2, axis=1)
     return int(k[np.argmax(power)])
 
 

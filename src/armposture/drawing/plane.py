@@ -214,7 +214,7 @@ def plane_of_motion(
         >>> w = 2 * np.pi * t          # clockwise circle, as seen by the subject
         >>> p = np.stack([0.1 * np.cos(w), 0.4 + 0 * w, -0.1 * np.sin(w)], axis=1)
         >>> plane = plane_of_motion(t, p)   # base frame, right arm
-        >>> [round(float(np.degrees(v)), 6) for v in (plane.azimuth, plane.elevation,
+        >>> [round(float(np.degrees(v)), 6) + 0.0 for v in (plane.azimuth, plane.elevation,
         ...                                         plane.slant)]
         [0.0, 0.0, -90.0]
     """
