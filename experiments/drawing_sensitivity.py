@@ -45,7 +45,10 @@ def main(argv: list[str] | None = None) -> list[dict]:
     draws, step = (20, 30.0) if args.quick else (100, 15.0)
     rows = []
     print(f"{'ranges':34s} {'|Psi| 180':>10s} {'|Psi| 0':>10s}   (paper 17, 49 deg)")
-    for name, (bounds, seed) in variants().items():
+    chosen = list(variants().items())
+    if args.quick:  # the default and one variant, small
+        chosen = chosen[:1] + chosen[3:4]
+    for name, (bounds, seed) in chosen:
         m = correlations(simulate(RandomRanges.from_degrees(bounds), draws=draws, seed=seed,
                                   step_deg=step))
         row = {"ranges": name,
