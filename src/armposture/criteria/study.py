@@ -245,13 +245,16 @@ def report_section(out_dir: Path, *, quick: bool, progress: Progress | None = No
 
     plt = _pyplot()
     figures = []
-    fig, axes = plt.subplots(1, 2, figsize=(9, 4))
+    fig, axes = plt.subplots(1, 2, figsize=(10, 4.2))
     for ax, res, title in ((axes[0], lemma, "ellipsoid of Lemma 1 (shoulder angular velocity)"),
                            (axes[1], rates, "EXO-UL7 joint-rate ellipsoid")):
-        ax.plot(np.degrees(res["closed"]), np.degrees(res["brute"]), ".", ms=3)
+        # the brute force unwrapped next to the closed form (+-180 deg is one angle)
+        brute = res["closed"] + np.angle(np.exp(1j * (res["brute"] - res["closed"])))
+        ax.plot(np.degrees(res["closed"]), np.degrees(brute), ".", ms=3)
         ax.plot([-180, 180], [-180, 180], "k-", lw=0.5)
         ax.set(xlabel="closed form, eq 99 [deg]", ylabel="brute force, eq 98 [deg]", title=title)
         ax.title.set_fontsize(9)
+    fig.tight_layout()
     figures.append((_save(fig, out_dir / "criteria_closed_vs_brute.png"),
                     f"Criterion I: closed form against brute force ({n_cmp} random reachable "
                     "wrists, 0.5 deg grid). Left: the paper's ellipsoid, agreement within half "
@@ -276,9 +279,14 @@ def report_section(out_dir: Path, *, quick: bool, progress: Progress | None = No
                title=f"work {rc.greedy_work:.3g} J -> {rc.optimum_work:.3g} J")
         ax.title.set_fontsize(9)
     axes[0][0].legend(fontsize=7)
+    fig.tight_layout()
     figures.append((_save(fig, out_dir / "criteria_greedy_vs_optimum.png"),
                     "Simulated minimum-jerk reaches: swivel angle of Criterion I, of Criterion "
-                    "II step by step, and of Criterion II optimised over the whole trajectory."))
+                    "II step by step, and of Criterion II optimised over the whole trajectory "
+                    "(IPOPT, started from the greedy answer; both scored with the exact eqs "
+                    "101-103). The step-by-step answer can zigzag from one sample to the next: "
+                    "with backward differences a step that saves work now leaves a velocity "
+                    "the next step pays for."))
     plt.close(fig)
 
     tables = {
