@@ -13,6 +13,7 @@ calls (per frame, on 2,000 frames).
 from __future__ import annotations
 
 import numpy as np
+
 from _common import Result, best_time
 
 FRAMES = 100_000
