@@ -21,8 +21,9 @@ previous angle itself and a local grid (``search.local_resolution``, 0.5 degree,
 over +-1 global step) around the constant-rate prediction
 ``2 phi_k - phi_k-1``; every candidate whose posture violates a joint limit is
 excluded. If the best candidate lies outside the local grid, a local grid around
-it is evaluated too; a final parabolic-interpolation step through the best local
-point and its neighbours is kept if it lowers the cost.
+it is evaluated too; then a grid five times finer (0.1 degree) over +-1 local
+step, and a final parabolic-interpolation step through its best point, each kept
+if it lowers the cost.
 No local minimum can trap the search: the answer is the global minimum over the
 feasible set up to the grid step (a minimum narrower than a grid step can be
 missed). The postures are those of the inverse-kinematics branch continuous
@@ -273,6 +274,7 @@ class _Stepper:
         self.step_size = 2.0 * math.pi / n
         half = max(int(round(self.step_size / config.local_resolution)), 1)
         self.offsets = config.local_resolution * np.arange(-half, half + 1)
+        self.fine_offsets = config.local_resolution / 5.0 * np.arange(-5, 6)
 
     def reference(self, wrist, phi_prev, q_prev, index: int) -> np.ndarray:
         """One IK solution at the new wrist, continuous with the previous joints."""
@@ -303,14 +305,15 @@ class _Stepper:
         around the constant-rate prediction ``2 phi_prev - phi_before`` (where the
         minimum usually is: the inertial torques make the cost sharp). If the best
         candidate is not inside that local grid, a local grid around it is
-        evaluated too; then one parabolic step through the best local point.
+        evaluated too; then a grid five times finer over +-1 local step, and one
+        parabolic step through its best point.
         """
         q_ref = self.reference(wrist, phi_prev, q_prev, index)
         ctx = self.fan.prepare(wrist, q_ref, phi_prev)
         args = (q_prev, qd_prev, tau_prev, dt)
         predicted = phi_prev if phi_before is None else 2.0 * phi_prev - phi_before
         local = predicted + self.offsets
-        n_grid, n_local = self.grid.size, local.size
+        n_local = local.size
         candidates = np.concatenate([local, self.grid, [phi_prev]])
         cost, q, qd, qdd, tau = self.evaluate(ctx, candidates, *args)
         best = int(np.argmin(cost))
@@ -331,7 +334,14 @@ class _Stepper:
             local_cost = lc
             if lc[k] < out[0]:
                 phi, out = float(local[k]), (lc[k], lq[k], lqd[k], lqdd[k], ltau[k])
-        del n_grid
+        # a finer grid over +-1 local step: the cost can have kinks (zero crossings of
+        # the torques) narrower than the local step
+        fine = phi + self.fine_offsets
+        fc, fq, fqd, fqdd, ftau = self.evaluate(ctx, fine, *args)
+        kf = int(np.argmin(fc))
+        if fc[kf] < out[0]:
+            phi, out = float(fine[kf]), (fc[kf], fq[kf], fqd[kf], fqdd[kf], ftau[kf])
+        local, local_cost, k = fine, fc, kf
         x = _parabola_vertex(local, local_cost, k, periodic=False)
         if x is not None:
             c1, q1, qd1, qdd1, tau1 = self.evaluate(ctx, np.array([x]), *args)
