@@ -107,8 +107,10 @@ def plot_consistency(analysis, path: Path, *, source: str, paper_median: float |
     if paper_max is not None:
         ax.axhline(paper_max, color="C3", ls="--", lw=1, label=f"paper: max < {paper_max:g}")
     ax.set_ylabel("|mean start - mean end| [deg]")
-    ax.legend(fontsize=7)
-    fig_no = {"measured": "Fig 11", "criterion_one": "Fig 12", "criterion_two": "Fig 13"}
+    if paper_median is not None or paper_max is not None:
+        ax.legend(fontsize=7)
+    fig_no = {"measured": "Fig 11", "criterion_one": "Fig 12", "criterion_two": "Fig 13",
+              "combined": "Figs 12-13, not in the paper"}
     ax.set_title(_title(f"posture consistency, {_NAMES[source]} "
                         f"(cf. paper 004 {fig_no.get(source, '')})", analysis.simulated),
                  fontsize=9)

@@ -264,13 +264,15 @@ def write_figures(a: Analysis, out: Path) -> list[tuple[Path, str]]:
     sim = "SIMULATED: " if a.simulated else ""
     figs.append((figures.plot_start_end(a, out / "reaching_fig10_start_end.png"),
                  f"{sim}start and end postures per target (cf. Fig 10)"))
-    for src, fig in (("measured", 11), ("criterion_one", 12), ("criterion_two", 13)):
+    for src, fig in (("measured", 11), ("criterion_one", 12), ("criterion_two", 13),
+                     ("combined", 13)):
         if src in a.differences:
-            pm, px = PAPER_CONSISTENCY_DEG[src]
+            pm, px = PAPER_CONSISTENCY_DEG.get(src, (None, None))
             figs.append((figures.plot_consistency(
                 a, out / f"reaching_fig{fig}_consistency_{src}.png", source=src,
                 paper_median=pm, paper_max=px),
-                f"{sim}posture consistency, {src} (cf. Fig {fig})"))
+                f"{sim}posture consistency, {src} (cf. Fig {fig}"
+                + (", not in the paper)" if src == "combined" else ")")))
     figs.append((figures.plot_systematic(a, out / "reaching_fig14_systematic.png"),
                  f"{sim}systematic error per target (cf. Fig 14)"))
     for src in ("criterion_one", "criterion_two"):
@@ -287,7 +289,7 @@ def write_figures(a: Analysis, out: Path) -> list[tuple[Path, str]]:
                 out / f"reaching_fig15{tag}_{src}.png", source=src, simulated=a.simulated),
                 f"{sim}p_TJ along the trajectory closest to p_TJ = {goal:g}, {src} "
                 "(cf. Fig 15)"))
-    for src, fig in (("criterion_one", 16), ("criterion_two", 17)):
+    for src, fig in (("criterion_one", 16), ("criterion_two", 17), ("combined", 17)):
         if src in a.pair_slopes:
             figs.append((figures.plot_categories(a, out / f"reaching_fig{fig}_categories_{src}.png",
                                                  source=src),
