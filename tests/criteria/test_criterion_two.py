@@ -63,9 +63,9 @@ def test_each_step_is_the_global_minimum_over_the_feasible_circle(arm, reach):
             tau = pin.rnea(arm.model, data, np.r_[q, 0, 0, 0], np.r_[qd, 0, 0, 0],
                            np.r_[qdd, 0, 0, 0])[:4]
             best = min(best, float(step_work(res.torque[k], tau, q - res.q[k, :4])))
-        # a local-minimum trap would leave a far larger cost; the 5 % allow for the
-        # sampling of a sharp minimum by both searches (measured: within 3.2 %)
-        assert res.work[k] <= 1.05 * best
+        # a local-minimum trap would leave a far larger cost; the 2 % allow for the
+        # sampling of a sharp minimum by both searches
+        assert res.work[k] <= 1.02 * best
 
 
 def test_a_still_wrist_keeps_its_posture_with_zero_work(arm):
