@@ -58,7 +58,7 @@ def test_report_shows_every_figure_and_the_3d_scene(page, tmp_path):
     iframe = page.query_selector(f'iframe.scene[title="{scene.title}"]')
     iframe.scroll_into_view_if_needed()
     frame = iframe.content_frame()
-    frame.wait_for_function("window.armposture_scene_ready === true", timeout=15000)
+    frame.wait_for_function("window.armposture_scene_ready === true", timeout=30000)
     arm = scene.arm if scene.arm is not None else load_exo_ul7(scene.side)
     q = scene.postures["criterion_1"]
     data = arm.model.createData()

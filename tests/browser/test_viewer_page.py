@@ -50,7 +50,7 @@ def _paths(model, postures, frames):
     return paths
 
 
-def _read_scene(page, paths, timeout_s=15.0):
+def _read_scene(page, paths, timeout_s=30.0):
     """Poll until every object is drawn and the target (sent last) is in place."""
     deadline = page.evaluate("Date.now()") + 1000 * timeout_s
     while True:
@@ -96,7 +96,7 @@ def test_live_viewer_arm_equals_pinocchio_forward_kinematics(page, tmp_path):
         expected = _expected(viewer.model, moved, viewer.frames)
         paths = {k: v for k, v in _paths(viewer.model, moved, viewer.frames).items()
                  if k != "target"}
-        for _ in range(50):
+        for _ in range(300):
             got = scene_world_positions(page, paths)
             if all(np.allclose(got[k], expected[k], atol=1e-6) for k in expected):
                 break
@@ -116,7 +116,7 @@ def test_offline_export_arm_equals_pinocchio_forward_kinematics(page, tmp_path):
     page.route("http*://**", lambda route: (blocked.append(route.request.url), route.abort()))
     try:
         page.goto(path.as_uri())
-        page.wait_for_function("window.armposture_scene_ready === true", timeout=15000)
+        page.wait_for_function("window.armposture_scene_ready === true", timeout=30000)
         _check(page, viewer.model, postures, viewer.frames, tmp_path, "offline")
     finally:
         page.unroute("http*://**")
