@@ -215,3 +215,27 @@ def test_report_scene_of_a_reaching_trial_has_every_estimate():
     np.testing.assert_allclose(arm.swivel(scene.postures["measured"]), trial.swivel, atol=1e-9)
     spread = np.ptp(arm.swivel(scene.postures["criterion_1"]) - trial.swivel)
     assert spread > 0  # a prediction, not a copy of the measurement
+
+
+def test_a_study_scene_is_exported_in_its_section(tmp_path):
+    import numpy as np
+
+    from armposture.report import PostureScene
+
+    def with_scene(out_dir: Path, *, quick: bool, progress=None) -> Section:
+        q = np.radians([10.0, 20.0, 0.0, 60.0, 0.0, 0.0, 0.0])
+        return Section("s", "Study with a scene", "simulated",
+                       scenes=[PostureScene("my postures", {"measured": q,
+                                                            "criterion_1": q + 0.1})])
+
+    report = reproduce(tmp_path / "r", quick=True, show_progress=False,
+                       studies={"s": with_scene})
+    outcome = report.outcomes[0]
+    assert outcome.status == "ok" and outcome.scene_files == [("scenes/s_0.html", "my postures")]
+    scene_page = (tmp_path / "r" / "scenes" / "s_0.html").read_text(encoding="utf-8")
+    assert "Criterion I" in scene_page and "Measured" in scene_page  # the legend
+    page = (tmp_path / "r" / "index.html").read_text(encoding="utf-8")
+    section = page[page.index('<section id="s">'):page.index("</section>")]
+    assert 'src="scenes/s_0.html"' in section
+    # the report's own views come after the studies
+    assert report.outcomes[-1].key == "scene" and report.outcomes[-1].scene_files

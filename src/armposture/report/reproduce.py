@@ -392,22 +392,24 @@ def _run_study(key: str, target, build: Path, quick: bool, bar) -> StudyOutcome:
 def _export_scenes(outcomes: list[StudyOutcome], build: Path, quick: bool) -> None:
     t0 = time.perf_counter()
     scenes_dir = build / "scenes"
+    # the studies' own scenes appear in their sections; the report adds its own views
     supplied = [(o, s) for o in outcomes if o.section for s in o.section.scenes]
-    if not supplied:
-        holder = StudyOutcome("scene", "ok")
-        try:
-            supplied = [(holder, scene) for scene in _default_scenes(quick)]
-        except (ImportError, AttributeError) as exc:  # no arm model in this installation
-            holder.status = "not available"
-            holder.error = f"no scene could be made: {type(exc).__name__}: {exc}"
-        except Exception as exc:  # noqa: BLE001 - a bug: shown in the report
-            holder.status = "failed"
-            holder.error = f"no scene could be made: {type(exc).__name__}: {exc}"
-        outcomes.append(holder)
-        holder.section = Section(
-            "scene", "3D views of predicted postures",
-            "Offline meshcat pages made by the report (no study supplied postures): "
-            "Criterion I on the EXO-UL7 right arm of the default subject.")
+    holder = StudyOutcome("scene", "ok")
+    holder.section = Section(
+        "scene", "3D views of predicted postures",
+        "Offline meshcat pages made by the report: a SIMULATED reaching trial of the "
+        "reaching package with the measured arm against Criterion I, Criterion II and "
+        "their combination, then Criterion I toward the mouth on the EXO-UL7 right arm of "
+        "the default subject (1.75 m).")
+    try:
+        supplied += [(holder, scene) for scene in _default_scenes(quick)]
+    except (ImportError, AttributeError) as exc:  # no arm model in this installation
+        holder.status = "not available"
+        holder.error = f"no scene could be made: {type(exc).__name__}: {exc}"
+    except Exception as exc:  # noqa: BLE001 - a bug: shown in the report
+        holder.status = "failed"
+        holder.error = f"no scene could be made: {type(exc).__name__}: {exc}"
+    outcomes.append(holder)
     for i, (outcome, scene) in enumerate(supplied):
         path = scenes_dir / f"{outcome.key}_{i}.html"
         try:
@@ -416,8 +418,7 @@ def _export_scenes(outcomes: list[StudyOutcome], build: Path, quick: bool) -> No
             outcome.error += f"\nscene {scene.title!r} not exported: {type(exc).__name__}: {exc}"
             continue
         outcome.scene_files.append((path.relative_to(build).as_posix(), scene.title))
-    if outcomes and outcomes[-1].key == "scene":
-        outcomes[-1].seconds = time.perf_counter() - t0
+    holder.seconds = time.perf_counter() - t0
 
 
 def _make_readable(folder: Path) -> None:
