@@ -104,3 +104,33 @@ def test_cli_reaching_bad_recording(tmp_path, capsys):
     bad.write_bytes(b"garbage" * 100)
     assert main(["reaching", "-o", str(tmp_path), "--recording", str(bad)]) == 2
     assert "broken.c3d" in capsys.readouterr().err
+
+
+def test_criterion_two_restarts_after_a_failure():
+    from armposture.exceptions import JointLimitError
+    from armposture.mocap.analysis import _run_with_restarts
+
+    n = 100
+    t = np.arange(n) / 50.0
+    w = np.zeros((n, 3))
+    meas = np.linspace(-1.0, 0.0, n)
+    calls = []
+
+    class Res:
+        def __init__(self, swivel):
+            self.swivel = swivel
+
+    def fake_criterion(arm, time, wrist, phi0):
+        start = int(round(time[0] * 50))
+        calls.append((start, len(time)))
+        if start == 0 and len(time) > 40:
+            raise JointLimitError("wrist sample 40 at [0, 0, 0] m has no swivel angle")
+        return Res(np.full(len(time), phi0))
+
+    out = np.full(n, np.nan)
+    restarts, stuck = _run_with_restarts(None, t, w, meas, 0, n, out, 20, fake_criterion,
+                                         lambda arm, time, wrist, phi: phi)
+    assert restarts == 1 and stuck == 0
+    assert calls == [(0, 100), (0, 40), (40, 60)]
+    np.testing.assert_allclose(out[:40], meas[0])  # first piece from the measured start
+    np.testing.assert_allclose(out[40:], meas[40])  # restarted from the measured swivel

@@ -17,7 +17,9 @@
    head markers when the map has them, else the mouth relative to the shoulder
    from a stature of ``height`` (1.75 m by default).
 6. **Criterion II** on every run of finite frames of at least ``min_run`` samples,
-   started from the measured swivel at the run's first frame, on an EXO-UL7 arm with
+   started from the measured swivel at the run's first frame (and restarted from
+   the measured swivel where its greedy search finds no feasible angle; the
+   restarts are counted in the notes), on an EXO-UL7 arm with
    the recording's mean upper-arm length and a forearm long enough to reach every
    measured wrist (the skin-marker "forearm" stretches; ``L2 = max(mean, max|W - S| -
    L1 + 10 mm)``, the margin for the smoothing filter's overshoot). Gravity is taken
@@ -538,6 +540,7 @@ def _criterion_two(w, meas, rate, segs, body_mass, height, min_run, gravity):
     import pinocchio as pin
 
     tilts, spreads = [], []
+    total_restarts = 0
     for a, b in runs:
         g = gravity[a:b]
         g_mean = np.nanmean(g, axis=0)
@@ -547,22 +550,66 @@ def _criterion_two(w, meas, rate, segs, body_mass, height, min_run, gravity):
         cosang = np.clip(g @ g_mean / (np.linalg.norm(g, axis=1) * 9.81), -1, 1)
         spreads.append(float(np.degrees(np.nanmax(np.arccos(cosang)))))
         try:
-            phi0 = feasible_start(arm, t[a:b], w[a:b], float(meas[a]))
-            res = criterion_two(arm, t[a:b], w[a:b], phi0)
-            out[a:b] = res.swivel
-        except ArmPostureError as exc:
-            failed += 1
-            notes.append(f"Criterion II failed on frames {a}-{b}: {exc}")
+            restarts, stuck = _run_with_restarts(arm, t, w, meas, a, b, out, min_run,
+                                                 criterion_two, feasible_start)
         except Exception as exc:  # noqa: BLE001 - integration gap reported, not hidden
+            if isinstance(exc, ArmPostureError):
+                raise
             return out, [f"Criterion II not available ({type(exc).__name__}: {exc})"]
-    notes.append(f"Criterion II: arm L1 = {1e3 * l1:.0f} mm, L2 = {1e3 * l2:.0f} mm, "
-                 f"{len(runs) - failed} of {len(runs)} runs of finite frames, each started "
-                 "from the measured swivel at its first frame")
+        total_restarts += restarts
+        failed += stuck
+        if stuck:
+            notes.append(f"Criterion II: frames {a}-{b} left partly NaN ({stuck} failure(s) "
+                         "on pieces shorter than the minimum run)")
+    covered = int(np.isfinite(out).sum())
+    notes.append(f"Criterion II: arm L1 = {1e3 * l1:.0f} mm, L2 = {1e3 * l2:.0f} mm; "
+                 f"{covered} of {n} frames estimated over {len(runs)} run(s) of usable frames, "
+                 f"each started from the measured swivel; {total_restarts} restart(s) from the "
+                 "measured swivel where the greedy search found no feasible swivel angle "
+                 "(each restart resets the error to zero: compare errors with that in mind)")
     if tilts:
         notes.append(f"Criterion II gravity: the lab vertical in the base frame, mean over each "
                      f"run; tilt from -z {np.median(tilts):.1f} deg (median over runs), largest "
                      f"departure within a run from its mean {max(spreads):.1f} deg")
     return out, notes
+
+
+def _run_with_restarts(arm, t, w, meas, a, b, out, min_run, criterion_two, feasible_start):
+    """Criterion II on frames ``a:b``; after a failure at sample k, keep ``a:a+k`` and restart.
+
+    Criterion II raises when its search finds no feasible swivel angle at some sample
+    (the message names the sample). The frames before it are recomputed on their own
+    and kept; the estimate restarts from the measured swivel angle at the failing
+    sample (or, when the first sample itself has no feasible start, at the next
+    frame). Pieces shorter than ``min_run`` stay NaN.
+
+    Returns:
+        ``(restarts, pieces that failed again when recomputed)``.
+    """
+    import re
+
+    restarts = stuck = 0
+    start = a
+    while b - start >= min_run:
+        try:
+            phi0 = feasible_start(arm, t[start:b], w[start:b], float(meas[start]))
+            out[start:b] = criterion_two(arm, t[start:b], w[start:b], phi0).swivel
+            return restarts, stuck
+        except ArmPostureError as exc:
+            found = re.search(r"sample (\d+)", str(exc))
+            k = int(found.group(1)) if found else 0
+            if k >= min_run:
+                try:
+                    phi0 = feasible_start(arm, t[start:start + k], w[start:start + k],
+                                          float(meas[start]))
+                    out[start:start + k] = criterion_two(arm, t[start:start + k],
+                                                         w[start:start + k], phi0).swivel
+                except ArmPostureError:
+                    stuck += 1
+            # k == 0: no feasible start at the first sample; move on by one frame
+            start += max(k, 1)
+            restarts += 1
+    return restarts, stuck
 
 
 def analyse_recording_file(path, out_dir, *, preset: str | None = None, quick: bool = False,
