@@ -22,9 +22,14 @@ IPOPT:
   with the exact eqs 101-103 and Pinocchio's RNEA**, so the reported totals of
   both methods are the same exact cost.
 
-IPOPT starts from the greedy solution; it finds a local optimum of the smoothed
-problem, so the trajectory optimum is never worse than the greedy start in the
-smoothed cost and, in the exact cost, is reported as measured.
+IPOPT starts from the greedy solution and finds a local optimum of the smoothed
+problem: not worse than the greedy start in the smoothed cost (both values are
+returned). In the exact cost it can be slightly worse than the greedy answer
+(measured: up to 0.7 % on simulated reaches, where the greedy answer already sits
+in the kinks of the exact cost, ``dq_i = 0`` or a torque zero) or clearly better
+(up to 9 %); both exact totals are returned and reported as measured. Smaller
+smoothing made IPOPT slower and less reliable (iteration limit reached, exact cost
+higher), hence one stage at ``(1e-2 N m, 1e-3 rad)``.
 """
 
 from __future__ import annotations
@@ -61,6 +66,9 @@ class TrajectoryOptimum:
         solver_status: IPOPT's return status of the last stage.
         iterations: IPOPT iterations, summed over the smoothing stages.
         max_wrist_error: largest distance of the optimum's wrist from the samples [m].
+        smoothed_cost: IPOPT's objective (the smoothed cost of the last stage) at the
+            optimum [J].
+        greedy_smoothed_cost: the same objective at the greedy answer [J].
     """
 
     greedy: CriterionTwoResult
@@ -71,6 +79,8 @@ class TrajectoryOptimum:
     solver_status: str
     iterations: int
     max_wrist_error: float
+    smoothed_cost: float = float("nan")
+    greedy_smoothed_cost: float = float("nan")
 
     @property
     def total_work(self) -> float:
@@ -207,6 +217,8 @@ def trajectory_optimum(
     lower = np.asarray(arm.lower_limits, dtype=float)[:4]
     upper = np.asarray(arm.upper_limits, dtype=float)[:4]
     x_opt = greedy.q[1:, :4].reshape(-1)
+    x_greedy = x_opt.copy()
+    objective = ca.Function("objective", [x, eps], [cost])
     iterations = 0
     for stage in SMOOTHING_STAGES:
         sol = solver(x0=x_opt, p=list(stage), lbx=np.tile(lower, n_var),
@@ -230,5 +242,7 @@ def trajectory_optimum(
     work, _ = path_costs(t, q4, greedy.qd[0], greedy.torque[0], dyn)
     greedy_work, _ = path_costs(t, greedy.q[:, :4], greedy.qd[0], greedy.torque[0], dyn)
     swivel = np.asarray(arm.swivel(q), dtype=float)
+    last = list(SMOOTHING_STAGES[-1])
     return TrajectoryOptimum(greedy, swivel, q, work, greedy_work, status, iterations,
-                             wrist_err)
+                             wrist_err, float(objective(x_opt, last)),
+                             float(objective(x_greedy, last)))
