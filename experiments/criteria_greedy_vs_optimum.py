@@ -31,7 +31,7 @@ def main(argv: list[str] | None = None) -> list:
         print(f"reach {i + 1}: work greedy {rc.greedy_work:.4f} J, optimum {rc.optimum_work:.4f} J "
               f"({100 * (1 - rc.optimum_work / rc.greedy_work):.1f} % less); swivel difference "
               f"max {rc.max_difference_deg:.2f} deg, rms {rc.rms_difference_deg:.2f} deg; IPOPT "
-              f"{rc.status}, {rc.iterations} iterations")
+              f"{rc.status}, {rc.iterations} iterations, wrist held to {rc.wrist_error:.1e} m")
     return out
 
 

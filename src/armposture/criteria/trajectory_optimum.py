@@ -139,7 +139,7 @@ def trajectory_optimum(
     *,
     config: CriterionTwoConfig | None = None,
     greedy: CriterionTwoResult | None = None,
-    max_iter: int = 300,
+    max_iter: int = 1000,
     tol: float = 1e-8,
     verbose: bool = False,
 ) -> TrajectoryOptimum:
