@@ -410,7 +410,9 @@ def _export_scenes(outcomes: list[StudyOutcome], build: Path, quick: bool) -> No
         holder.status = "failed"
         holder.error = f"no scene could be made: {type(exc).__name__}: {exc}"
     outcomes.append(holder)
-    for i, (outcome, scene) in enumerate(supplied):
+    counts: dict[str, int] = {}
+    for outcome, scene in supplied:
+        i = counts[outcome.key] = counts.get(outcome.key, -1) + 1
         path = scenes_dir / f"{outcome.key}_{i}.html"
         try:
             _export_scene(scene, path)
