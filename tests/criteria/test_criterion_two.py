@@ -95,6 +95,9 @@ def test_bad_input(arm, reach):
         criterion_two(arm, jitter, w, -0.3)
     with pytest.raises(TrajectoryError, match="window"):
         criterion_two(arm, t[:5], w[:5], -0.3)
+    # the first wrist's feasible swivel set is about [-128, 123] deg: 172 deg is outside
+    with pytest.raises(JointLimitError, match="initial swivel"):
+        criterion_two(arm, t, w, 3.0)
 
 
 def test_filter_none_accepts_irregular_time(arm):
