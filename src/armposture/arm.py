@@ -98,6 +98,13 @@ def _wrap_into(xp, q, lo, hi):
     return q1 - TWO_PI * use_below
 
 
+class _BranchSigns:
+    """Branch signs as arrays of shape ``(B,)`` for the batched kernel."""
+
+    def __init__(self, branches) -> None:
+        self.arrays = tuple(np.array([b[k] for b in branches], float) for k in range(3))
+
+
 class _Scalar(type(SCALAR)):
     ceil = staticmethod(math.ceil)
 
@@ -411,8 +418,10 @@ class Arm:
         """Every branch in the backend ``xp`` (floats or arrays of samples).
 
         Branches share the work that does not depend on them (the elbow circle per
-        sample, the shoulder frames per elbow root), in the same order for both
-        backends, so that a batch gives the bits of single calls.
+        sample, the shoulder frames per elbow root). The batch passes one "branch"
+        whose signs are arrays of shape ``(B,)`` against samples of shape ``(n, 1)``:
+        the element-wise arithmetic is the same, so a batch gives the bits of single
+        calls.
 
         Returns:
             ``(qs, diag)``: ``qs[b]`` the list of joint angles of branch ``b``
@@ -440,21 +449,23 @@ class Arm:
         per_elbow = {}
         qs, stretch, lks, g2s, lkw, g2w = [], [], [], [], [], []
         for se, ss, sw in branches:
-            if se not in per_elbow:
-                q4 = K.elbow_angle(ch, half, float(se))
+            ke = se if type(se) is float else "all"  # batch: arrays of signs
+            ks = ss if type(ss) is float else "all"
+            if ke not in per_elbow:
+                q4 = K.elbow_angle(ch, half, se)
                 e, fr, st = K.shoulder_frames(xp, ch, q4, wx, wy, wz, ex, ey, ez)
                 rc = K.apply_r(e, fr, w3)
                 rt = K.apply_r(e, fr, ch.t_shoulder)
                 wv = K.wrist_vectors(xp, ch, e, fr, q4, hand) if hand is not None else None
-                per_elbow[se] = (q4, st, rc, rt, wv, {})
-            q4, st, rc, rt, wv, per_shoulder = per_elbow[se]
-            if ss not in per_shoulder:
-                per_shoulder[ss] = K.euler3(xp, ch.shoulder_euler, rc, rt, float(ss))
-            q1, q2, q3, g2, lk = per_shoulder[ss]
+                per_elbow[ke] = (q4, st, rc, rt, wv, {})
+            q4, st, rc, rt, wv, per_shoulder = per_elbow[ke]
+            if ks not in per_shoulder:
+                per_shoulder[ks] = K.euler3(xp, ch.shoulder_euler, rc, rt, ss)
+            q1, q2, q3, g2, lk = per_shoulder[ks]
             qb = [q1, q2, q3, q4]
             g2b = lkb = 1.0
             if wv is not None:
-                q5, q6, q7, g2b, lkb = K.euler3(xp, ch.wrist_euler, wv[0], wv[1], float(sw))
+                q5, q6, q7, g2b, lkb = K.euler3(xp, ch.wrist_euler, wv[0], wv[1], sw)
                 qb += [q5, q6, q7]
             qs.append([_wrap_into(xp, qj, lo[j], hi[j]) for j, qj in enumerate(qb)])
             stretch.append(st)
@@ -593,7 +604,7 @@ class Arm:
                 f"the shoulder-wrist axis is parallel to the swivel reference vector"
                 f"{_at(i)}: the swivel angle is undefined there."
             )
-        ok = np.all(stretch > 1e-7, axis=0)
+        ok = np.all(stretch > 1e-7, axis=1)
         if not np.all(ok):
             i = idx_of(~ok)
             raise SingularConfigurationError(
@@ -602,7 +613,7 @@ class Arm:
                 "inside the reach."
             )
         for g2, what in ((g2s, "shoulder"), (g2w, "wrist")):
-            ok = np.all(g2 >= -1e-9, axis=0)
+            ok = np.all(g2 >= -1e-9, axis=1)
             if not np.all(ok):
                 i = idx_of(~ok)
                 raise SingularConfigurationError(
@@ -676,18 +687,21 @@ class Arm:
         if h is not None:
             hb = np.broadcast_to(h, shape + (3, 3)).reshape(-1, 3, 3)
             hand = tuple(tuple(hb[:, i, j] for j in range(3)) for i in range(3))
+        col = (slice(None), None)
+        signs = _BranchSigns(branches)
+        if hand is not None:
+            hand = tuple(tuple(v[col] for v in row) for row in hand)
         with np.errstate(all="ignore"):  # degenerate samples are diagnosed below
-            qs, diag = self._solve(_BA, w[:, 0], w[:, 1], w[:, 2], np.cos(phi), np.sin(phi),
-                                   hand, branches)
+            qs, diag = self._solve(_BA, w[:, 0][col], w[:, 1][col], w[:, 2][col],
+                                   np.cos(phi)[col], np.sin(phi)[col], hand, [signs.arrays])
+        n, nb = w.shape[0], len(branches)
+        diag = [np.asarray(v, float).reshape(-1) for v in diag[:3]] + [
+            np.broadcast_to(np.asarray(v[0], float), (n, nb)) for v in diag[3:]]
         self._check_diagnostics(diag, lambda m: _first(m, shape))
-        n = w.shape[0]
-        q = np.zeros((n, len(branches), self.nq))
-        for b, qb in enumerate(qs):
-            for j, qj in enumerate(qb):
-                q[:, b, j] = qj
-        lock = np.stack([np.broadcast_to(np.asarray(v, float), (n,)) for v in diag[4]], axis=1)
-        lockw = np.stack([np.broadcast_to(np.asarray(v, float), (n,)) for v in diag[6]], axis=1)
-        return self._package(q, lock, lockw, shape, branches)
+        q = np.zeros((n, nb, self.nq))
+        for j, qj in enumerate(qs[0]):
+            q[:, :, j] = qj
+        return self._package(q, diag[4], diag[6], shape, branches)
 
     def _inverse_all_scalar(self, w: np.ndarray, phi: float, h) -> IKSolutions | None:
         """All branches for one sample with Python floats; None if degenerate."""
@@ -698,7 +712,8 @@ class Arm:
             branches = self._branches_full
         try:
             qs, diag = self._solve(_SC, float(w[0]), float(w[1]), float(w[2]), math.cos(phi),
-                                   math.sin(phi), hand, branches)
+                                   math.sin(phi), hand,
+                                   [tuple(float(v) for v in b) for b in branches])
         except (ZeroDivisionError, ValueError):
             return None
         if not self._scalar_ok(diag):
