@@ -59,6 +59,8 @@ __all__ = ["Arm", "IKSolutions", "load_arm", "load_exo_ul7"]
 TWO_PI = 2.0 * math.pi
 #: Tolerance on joint limits [rad]: angles within it of a limit count as inside.
 LIMIT_TOLERANCE = 1e-9
+#: Batches smaller than this evaluate all branches in one broadcast pass.
+_BROADCAST_BELOW = 512
 #: Tolerance of orthonormality for hand rotations given by the user.
 ROTATION_TOLERANCE = 1e-6
 
@@ -687,20 +689,33 @@ class Arm:
         if h is not None:
             hb = np.broadcast_to(h, shape + (3, 3)).reshape(-1, 3, 3)
             hand = tuple(tuple(hb[:, i, j] for j in range(3)) for i in range(3))
-        col = (slice(None), None)
-        signs = _BranchSigns(branches)
-        if hand is not None:
-            hand = tuple(tuple(v[col] for v in row) for row in hand)
-        with np.errstate(all="ignore"):  # degenerate samples are diagnosed below
-            qs, diag = self._solve(_BA, w[:, 0][col], w[:, 1][col], w[:, 2][col],
-                                   np.cos(phi)[col], np.sin(phi)[col], hand, [signs.arrays])
         n, nb = w.shape[0], len(branches)
-        diag = [np.asarray(v, float).reshape(-1) for v in diag[:3]] + [
-            np.broadcast_to(np.asarray(v[0], float), (n, nb)) for v in diag[3:]]
+        if n < _BROADCAST_BELOW:
+            # small batches: every branch in one broadcast pass (fewer NumPy calls)
+            col = (slice(None), None)
+            if hand is not None:
+                hand = tuple(tuple(v[col] for v in row) for row in hand)
+            with np.errstate(all="ignore"):  # degenerate samples are diagnosed below
+                qs, diag = self._solve(_BA, w[:, 0][col], w[:, 1][col], w[:, 2][col],
+                                       np.cos(phi)[col], np.sin(phi)[col], hand,
+                                       [_BranchSigns(branches).arrays])
+            per_branch = [np.broadcast_to(np.asarray(v[0], float), (n, nb)) for v in diag[3:]]
+            q_cols = [[qs[0][j][:, b] for j in range(len(qs[0]))] for b in range(nb)]
+        else:
+            # large batches: one pass per branch, sharing the shoulder frames
+            with np.errstate(all="ignore"):
+                qs, diag = self._solve(_BA, w[:, 0], w[:, 1], w[:, 2], np.cos(phi),
+                                       np.sin(phi), hand,
+                                       [tuple(float(v) for v in b) for b in branches])
+            per_branch = [np.stack([np.broadcast_to(np.asarray(x, float), (n,)) for x in v],
+                                   axis=1) for v in diag[3:]]
+            q_cols = qs
+        diag = [np.asarray(v, float).reshape(-1) for v in diag[:3]] + per_branch
         self._check_diagnostics(diag, lambda m: _first(m, shape))
         q = np.zeros((n, nb, self.nq))
-        for j, qj in enumerate(qs[0]):
-            q[:, :, j] = qj
+        for b, qb in enumerate(q_cols):
+            for j, qj in enumerate(qb):
+                q[:, b, j] = qj
         return self._package(q, diag[4], diag[6], shape, branches)
 
     def _inverse_all_scalar(self, w: np.ndarray, phi: float, h) -> IKSolutions | None:

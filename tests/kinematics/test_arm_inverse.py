@@ -184,3 +184,19 @@ def test_no_branch_inside_limits_raises_and_names_joints(exo_right):
     q = arm.inverse(w, outside, limits="ignore")
     _, _, w2 = arm.joint_centres(q)
     np.testing.assert_allclose(w2, w, atol=1e-9)
+
+
+def test_large_batches_take_the_per_branch_path_with_the_same_bits(exo_right):
+    # batches of 512 or more share the shoulder frames per elbow root instead of
+    # broadcasting every branch at once: both must give the bits of single calls
+    arm = exo_right
+    rng = np.random.default_rng(41)
+    q = arm.random_configurations(700, rng)
+    _, _, w = arm.joint_centres(q)
+    phi = arm.swivel(q)
+    hand = arm.hand_rotation(q)
+    big = arm.inverse_all(w, phi, hand).q
+    small = arm.inverse_all(w[:100], phi[:100], hand[:100]).q
+    assert np.array_equal(big[:100], small)
+    for i in range(0, 700, 35):
+        assert np.array_equal(arm.inverse_all(w[i], phi[i], hand[i]).q, big[i])
