@@ -318,6 +318,20 @@ class _Stepper:
         cost, q, qd, qdd, tau = self.evaluate(ctx, candidates, *args)
         best = int(np.argmin(cost))
         if not np.isfinite(cost[best]):
+            # The branch continuous with the previous posture may leave the limits
+            # everywhere while another branch stays inside (the previous swivel angle
+            # is infeasible at the new wrist): restart from the exact feasible set.
+            feasible = self.arm.feasible_swivel(wrist)
+            if not feasible.empty:
+                phi_f = feasible.nearest(phi_prev)
+                q_f = np.asarray(self.arm.inverse(
+                    wrist, phi_f, q_reference=self.dynamics.full(q_prev)), dtype=float)[:4]
+                q_ref = q_prev + _wrap(q_f - q_prev)
+                ctx = self.fan.prepare(wrist, q_ref, phi_f)
+                candidates = np.concatenate([local, self.grid, [phi_prev], [phi_f]])
+                cost, q, qd, qdd, tau = self.evaluate(ctx, candidates, *args)
+                best = int(np.argmin(cost))
+        if not np.isfinite(cost[best]):
             raise JointLimitError(
                 f"wrist sample {index} at {np.round(wrist, 4).tolist()} m has no swivel angle "
                 "inside the joint limits (searched the whole circle in steps of "
