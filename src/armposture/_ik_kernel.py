@@ -263,12 +263,32 @@ def euler3(xp, k: EulerAxes, rc: Vec, rt: Vec, sign):
         (negative beyond rounding: no solution), and the norm of the projection that
         vanishes at a gimbal lock (``t1`` and ``t3`` then only fixed in sum).
     """
-    a, b, c, axb, cab = k.a, k.b, k.c, k.axb, k.cab
+    return _euler3_finish(xp, k, rc, rt, _euler3_common(xp, k, rc), sign)
+
+
+def euler3_pair(xp, k: EulerAxes, rc: Vec, rt: Vec):
+    """Both branches of :func:`euler3` (signs +1 then -1), sharing their common part.
+
+    Gives the same bits as two calls of :func:`euler3`.
+    """
+    common = _euler3_common(xp, k, rc)
+    return (_euler3_finish(xp, k, rc, rt, common, 1.0),
+            _euler3_finish(xp, k, rc, rt, common, -1.0))
+
+
+def _euler3_common(xp, k: EulerAxes, rc: Vec):
+    a, cab = k.a, k.cab
     arc = a[0] * rc[0] + a[1] * rc[1] + a[2] * rc[2]
     alpha = (cab * k.bc - arc) / k.denom
     beta = (cab * arc - k.bc) / k.denom
     gamma2 = (1.0 - alpha * alpha - beta * beta - 2.0 * alpha * beta * cab) / k.nab2
-    gamma = sign * xp.sqrt(gamma2 * (gamma2 > 0.0))
+    return arc, alpha, beta, gamma2, xp.sqrt(gamma2 * (gamma2 > 0.0))
+
+
+def _euler3_finish(xp, k: EulerAxes, rc: Vec, rt: Vec, common, sign):
+    a, b, c, axb = k.a, k.b, k.c, k.axb
+    arc, alpha, beta, gamma2, root = common
+    gamma = sign * root
     x0 = alpha * a[0] + beta * b[0] + gamma * axb[0]
     x1 = alpha * a[1] + beta * b[1] + gamma * axb[1]
     x2 = alpha * a[2] + beta * b[2] + gamma * axb[2]

@@ -486,7 +486,8 @@ class Arm:
         branch, so that the batch path raises the specific error.
         """
         try:
-            wx, wy, wz = float(wrist[0]), float(wrist[1]), float(wrist[2])
+            vals = wrist.tolist() if isinstance(wrist, np.ndarray) else wrist
+            wx, wy, wz = float(vals[0]), float(vals[1]), float(vals[2])
             phi = float(swivel)
         except (TypeError, ValueError, IndexError):
             return None
@@ -534,12 +535,17 @@ class Arm:
                 return None
             rc = K.apply_r(e, fr, ch.axes[2])
             rt = K.apply_r(e, fr, ch.t_shoulder)
-            for ss in (1.0, -1.0):
-                t1, t2, t3, g2, _ = K.euler3(_SC, ch.shoulder_euler, rc, rt, ss)
+            for t1, t2, t3, g2, _ in K.euler3_pair(_SC, ch.shoulder_euler, rc, rt):
                 if g2 < -1e-9:
                     return None
-                q = [_wrap_into(_SC, t1, lo[0], hi[0]), _wrap_into(_SC, t2, lo[1], hi[1]),
-                     _wrap_into(_SC, t3, lo[2], hi[2]), q4]
+                # inline form of _wrap_into's identity case (same bits)
+                if not (lo[0] <= t1 <= hi[0] and t1 < lo[0] + TWO_PI):
+                    t1 = _wrap_into(_SC, t1, lo[0], hi[0])
+                if not (lo[1] <= t2 <= hi[1] and t2 < lo[1] + TWO_PI):
+                    t2 = _wrap_into(_SC, t2, lo[1], hi[1])
+                if not (lo[2] <= t3 <= hi[2] and t3 < lo[2] + TWO_PI):
+                    t3 = _wrap_into(_SC, t3, lo[2], hi[2])
+                q = [t1, t2, t3, q4]
                 if check and not (lo[0] - tol <= q[0] <= hi[0] + tol
                                   and lo[1] - tol <= q[1] <= hi[1] + tol
                                   and lo[2] - tol <= q[2] <= hi[2] + tol):
@@ -792,7 +798,7 @@ class Arm:
         """
         if limits not in ("raise", "ignore"):
             raise InputError(f"limits must be 'raise' or 'ignore', got {limits!r}.")
-        if hand_rotation is None and np.ndim(swivel) == 0 and np.shape(wrist) == (3,):
+        if hand_rotation is None and _is_single(wrist, swivel):
             ref = None
             if q_reference is not None:
                 ref = self._check_q(q_reference)
@@ -846,6 +852,18 @@ class Arm:
         from .feasible import feasible_swivel
 
         return feasible_swivel(self, wrist, hand_rotation)
+
+
+def _is_single(wrist: Any, swivel: Any) -> bool:
+    """Cheap test for one wrist point (a flat sequence of 3) and a scalar swivel."""
+    if isinstance(wrist, np.ndarray):
+        if wrist.shape != (3,):
+            return False
+    elif not (isinstance(wrist, list | tuple) and len(wrist) == 3
+              and all(isinstance(v, float | int) for v in wrist)):
+        return False
+    return isinstance(swivel, float | int) or (
+        isinstance(swivel, np.ndarray | np.generic) and np.ndim(swivel) == 0)
 
 
 def _first(mask: np.ndarray, shape: tuple[int, ...]) -> tuple[int, ...]:
