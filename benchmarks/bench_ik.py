@@ -45,8 +45,14 @@ def run(quick: bool = False) -> list[Result]:
     _, e, w = arm.joint_centres(q)
     phi = arm.swivel(q)
     batch = best_time(lambda: arm.inverse(w, phi), repeat=3) / n
-    w1, p1 = w[0].copy(), float(phi[0])
-    single = best_time(lambda: arm.inverse(w1, p1), repeat=5, number=2_000)
+    ws = [w[i].copy() for i in range(200)]
+    ps = [float(p) for p in phi[:200]]
+
+    def singles():
+        for wi, pi in zip(ws, ps, strict=True):
+            arm.inverse(wi, pi)
+
+    single = best_time(singles, repeat=7, number=5) / len(ws)
     m = 20 if quick else 100
     start = 0.5 * (arm.lower_limits + arm.upper_limits)
     start[4:] = 0.0
@@ -64,5 +70,6 @@ def run(quick: bool = False) -> list[Result]:
     return [
         Result("IK: analytic, batched (per pose)", batch, n, "DLS CLIK (per pose)", baseline,
                2e-6),
-        Result("IK: analytic, single call", single, 1, "DLS CLIK (per pose)", baseline, 20e-6),
+        Result("IK: analytic, single call (mean over 200 targets)", single, 1,
+               "DLS CLIK (per pose)", baseline, 20e-6),
     ]
