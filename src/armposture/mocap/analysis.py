@@ -517,7 +517,7 @@ def _criterion_two(w, meas, rate, segs, body_mass, height, min_run, gravity):
     try:
         arm = load_exo_ul7("right", body_mass=body_mass, height=height,
                            upper_arm_length=l1, forearm_length=l2)
-    except Exception as exc:  # noqa: BLE001 - integration gap reported
+    except ArmPostureError as exc:  # no valid arm model for these segment lengths
         return out, [f"Criterion II not available ({type(exc).__name__}: {exc})"]
     ok = np.all(np.isfinite(w), axis=1) & np.isfinite(meas)
     # Criterion II searches a grid of swivel angles (criteria/criterion_two.toml); a
@@ -549,13 +549,8 @@ def _criterion_two(w, meas, rate, segs, body_mass, height, min_run, gravity):
         tilts.append(math.degrees(math.acos(np.clip(-g_mean[2] / 9.81, -1, 1))))
         cosang = np.clip(g @ g_mean / (np.linalg.norm(g, axis=1) * 9.81), -1, 1)
         spreads.append(float(np.degrees(np.nanmax(np.arccos(cosang)))))
-        try:
-            restarts, stuck = _run_with_restarts(arm, t, w, meas, a, b, out, min_run,
-                                                 criterion_two, feasible_start)
-        except Exception as exc:  # noqa: BLE001 - integration gap reported, not hidden
-            if isinstance(exc, ArmPostureError):
-                raise
-            return out, [f"Criterion II not available ({type(exc).__name__}: {exc})"]
+        restarts, stuck = _run_with_restarts(arm, t, w, meas, a, b, out, min_run,
+                                             criterion_two, feasible_start)
         total_restarts += restarts
         failed += stuck
         if stuck:

@@ -19,6 +19,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..exceptions import ArmPostureError
 from ..io_utils import atomic_write_text
 from .protocol import PAPER_LABELS
 from .statistics import (
@@ -148,8 +149,9 @@ def estimate(trials: Sequence[Trial], subjects: Sequence[SubjectModel], *,
         try:
             arms = {s.name: _arm_for(s) for s in subjects}
             two, failures = criterion_two_swivels(trials, arms, progress=progress)
-        except Exception as exc:  # noqa: BLE001 - an integration gap is reported, not hidden
-            notes.append(f"Criterion II not available in this build "
+        except ArmPostureError as exc:  # e.g. no arm model for a subject: reported
+            # (failures of single trials are caught and counted inside; a bug propagates)
+            notes.append(f"Criterion II could not run "
                          f"({type(exc).__name__}: {exc}); its statistics are missing")
         else:
             sw["criterion_two"] = two
