@@ -19,6 +19,8 @@ from pathlib import Path
 
 import numpy as np
 
+from ..datasets import local_folder
+from ..exceptions import ArmPostureError
 from ..io_utils import atomic_write_bytes, atomic_write_text
 from ..report import Comparison, Progress, Section
 from .clock_game import PAPER_LIKE_SUBJECTS, ClockGame, robot_torsional_stiffness, simulate_trials
@@ -48,10 +50,8 @@ COEFS = ("C1", "C2", "C3", "C4", "C5", "C6")
 
 def default_data_dir() -> Path | None:
     """``$ARMPOSTURE_DATA`` or ``<repo>/../shared/data`` if it exists, else None."""
-    import os
-
-    env = os.environ.get("ARMPOSTURE_DATA")
-    path = Path(env) if env else Path(__file__).resolve().parents[4] / "shared" / "data"
+    env = local_folder()  # the one place that reads ARMPOSTURE_DATA
+    path = env if env is not None else Path(__file__).resolve().parents[4] / "shared" / "data"
     return path if path.is_dir() else None
 
 
@@ -141,7 +141,7 @@ def real_data_results(data_dir: Path) -> dict:
                             np.degrees(2 * np.arctan(np.linalg.norm(r, axis=1))).max()
                         ),
                     )
-                except Exception as exc:  # reported per fit, never hidden
+                except ArmPostureError as exc:  # too few or degenerate samples: reported per fit
                     entry["error"] = f"{type(exc).__name__}: {exc}"
                 res.append(entry)
         out["drill"] = res
