@@ -25,6 +25,7 @@ of single calls, and a single call costs a few microseconds.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import Any
 
@@ -234,14 +235,31 @@ class EulerAxes:
     bc: float
     bxc: Vec
     cxt: Vec
+    orthogonal: bool
+    second_t2: float
 
     @classmethod
     def make(cls, a: Vec, b: Vec, c: Vec, t: Vec) -> EulerAxes:
-        """Precompute the products of the three axes."""
+        """Precompute the products of the three axes.
+
+        With ``a . b = 0`` and ``b . c = 0`` the second solution follows from the
+        first: ``(t1 + pi, K - t2, t3 + pi)`` where ``exp(b K) = Rot(a, pi) Rot(c, pi)``
+        (a rotation about ``b``, since both half-turns reverse ``b``).
+        """
         axb = cross(a, b)
         cab = dot(a, b)
+        orthogonal = abs(cab) < 1e-12 and abs(dot(b, c)) < 1e-12
+        second = 0.0
+        if orthogonal:
+            av, bv, cv = (np.array(v) for v in (a, b, c))
+            half_a = 2.0 * np.outer(av, av) - np.eye(3)  # Rot(a, pi)
+            half_c = 2.0 * np.outer(cv, cv) - np.eye(3)
+            m = half_a @ half_c
+            tb = _orthogonal(bv)
+            mt = m @ tb
+            second = float(np.arctan2(np.dot(bv, np.cross(tb, mt)), np.dot(tb, mt)))
         return cls(a, b, c, t, cab, axb, dot(axb, axb), cab * cab - 1.0, dot(b, c),
-                   cross(b, c), cross(c, t))
+                   cross(b, c), cross(c, t), orthogonal, second)
 
 
 def euler3(xp, k: EulerAxes, rc: Vec, rt: Vec, sign):
@@ -263,7 +281,15 @@ def euler3(xp, k: EulerAxes, rc: Vec, rt: Vec, sign):
         (negative beyond rounding: no solution), and the norm of the projection that
         vanishes at a gimbal lock (``t1`` and ``t3`` then only fixed in sum).
     """
-    return _euler3_finish(xp, k, rc, rt, _euler3_common(xp, k, rc), sign)
+    common = _euler3_common(xp, k, rc)
+    if not k.orthogonal:
+        return _euler3_finish(xp, k, rc, rt, common, sign)
+    first = _euler3_finish(xp, k, rc, rt, common, 1.0)
+    if type(sign) is float:
+        return first if sign > 0.0 else _euler3_second(k, first)
+    second = _euler3_second(k, first)
+    pick = np.asarray(sign) > 0.0
+    return tuple(np.where(pick, f, g) for f, g in zip(first, second, strict=True))
 
 
 def euler3_pair(xp, k: EulerAxes, rc: Vec, rt: Vec):
@@ -272,8 +298,16 @@ def euler3_pair(xp, k: EulerAxes, rc: Vec, rt: Vec):
     Gives the same bits as two calls of :func:`euler3`.
     """
     common = _euler3_common(xp, k, rc)
-    return (_euler3_finish(xp, k, rc, rt, common, 1.0),
-            _euler3_finish(xp, k, rc, rt, common, -1.0))
+    first = _euler3_finish(xp, k, rc, rt, common, 1.0)
+    if k.orthogonal:
+        return first, _euler3_second(k, first)
+    return first, _euler3_finish(xp, k, rc, rt, common, -1.0)
+
+
+def _euler3_second(k: EulerAxes, first):
+    """The second solution from the first, for orthogonal consecutive axes."""
+    t1, t2, t3, gamma2, lock = first
+    return t1 + math.pi, k.second_t2 - t2, t3 + math.pi, gamma2, lock
 
 
 def _euler3_common(xp, k: EulerAxes, rc: Vec):

@@ -200,3 +200,25 @@ def test_large_batches_take_the_per_branch_path_with_the_same_bits(exo_right):
     assert np.array_equal(big[:100], small)
     for i in range(0, 700, 35):
         assert np.array_equal(arm.inverse_all(w[i], phi[i], hand[i]).q, big[i])
+
+
+def test_second_shoulder_root_shortcut_equals_paden_kahan(exo_right):
+    # orthogonal consecutive axes: the second root is (t1 + pi, K - t2, t3 + pi);
+    # it must be the other Paden-Kahan root, computed here by the general formula
+    import dataclasses
+
+    from armposture import _ik_kernel as K
+    from armposture.arm import _SC
+
+    k = exo_right._chain.shoulder_euler
+    assert k.orthogonal
+    general = dataclasses.replace(k, orthogonal=False)
+    rng = np.random.default_rng(3)
+    for _ in range(200):
+        v = rng.normal(size=(2, 3))
+        rc = tuple(v[0] / np.linalg.norm(v[0]))
+        t = np.cross(rc, v[1])
+        rt = tuple(t / np.linalg.norm(t))
+        fast = K.euler3(_SC, k, rc, rt, -1.0)
+        slow = K.euler3(_SC, general, rc, rt, -1.0)
+        np.testing.assert_allclose(angle_diff(fast[:3], slow[:3]), 0.0, atol=1e-9)
