@@ -1,7 +1,8 @@
-"""Shared fixtures: the location of the real recordings in ``../shared/data``."""
+"""Shared fixtures: the real recordings in ``../shared/data``, the experiment scripts."""
 
 from __future__ import annotations
 
+import importlib.util
 import os
 from pathlib import Path
 
@@ -29,3 +30,20 @@ def shared_data() -> Path:
             "real recordings not found: set ARMPOSTURE_DATA or place them in ../shared/data"
         )
     return path
+
+
+@pytest.fixture(scope="session")
+def experiment():
+    """Loader of ``experiments/<name>.py`` as a module (the experiments are scripts).
+
+    ``experiment("drawing_inverse").main([...])`` runs one as its command line would.
+    """
+
+    def load(name: str):
+        path = ROOT / "experiments" / f"{name}.py"
+        spec = importlib.util.spec_from_file_location(name, path)
+        module = importlib.util.module_from_spec(spec)
+        spec.loader.exec_module(module)
+        return module
+
+    return load

@@ -1,33 +1,23 @@
-import importlib.util
-from pathlib import Path
+"""The criteria experiments of experiments/ and the report section, run small."""
 
 import pytest
 
 from armposture.report import Section
 
-ROOT = Path(__file__).resolve().parents[2]
 
-
-def _load(name):
-    spec = importlib.util.spec_from_file_location(name, ROOT / "experiments" / f"{name}.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
-
-
-def test_closed_vs_brute_experiment_small():
-    out = _load("criteria_closed_vs_brute").main(["--count", "20", "--resolution-deg", "1"])
+def test_closed_vs_brute_experiment_small(experiment):
+    out = experiment("criteria_closed_vs_brute").main(["--count", "20", "--resolution-deg", "1"])
     assert out["shoulder_angular_velocity"]["max"] <= 0.5 + 1e-9
 
 
-def test_mirror_fraction_experiment_small():
-    res = _load("criteria_mirror_fraction").main(["--count", "300"])
+def test_mirror_fraction_experiment_small(experiment):
+    res = experiment("criteria_mirror_fraction").main(["--count", "300"])
     assert 0.0 <= res["fraction"] < 0.1 and res["rule_agreement"] > 0.99
 
 
-def test_greedy_vs_optimum_experiment_small():
-    out = _load("criteria_greedy_vs_optimum").main(["--rate", "20", "--duration", "0.5",
-                                                     "--reaches", "1"])
+def test_greedy_vs_optimum_experiment_small(experiment):
+    out = experiment("criteria_greedy_vs_optimum").main(["--rate", "20", "--duration", "0.5",
+                                                          "--reaches", "1"])
     assert out[0].wrist_error < 1e-6 and out[0].greedy_work > 0
 
 
@@ -50,5 +40,5 @@ def report_section_quick(tmp_path):
 
 @pytest.mark.parametrize("name", ["criteria_closed_vs_brute", "criteria_mirror_fraction",
                                   "criteria_greedy_vs_optimum"])
-def test_experiments_have_main(name):
-    assert callable(_load(name).main)
+def test_experiments_have_main(experiment, name):
+    assert callable(experiment(name).main)

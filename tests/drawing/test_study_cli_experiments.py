@@ -1,6 +1,6 @@
 """The study, its report section, the CLI and the experiments, run small."""
 
-import importlib.util
+import csv
 import json
 from pathlib import Path
 
@@ -10,13 +10,6 @@ from armposture.cli import main as cli_main
 from armposture.report import Section
 
 ROOT = Path(__file__).resolve().parents[2]
-
-
-def _load(name):
-    spec = importlib.util.spec_from_file_location(name, ROOT / "experiments" / f"{name}.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
 
 
 def test_report_section_quick(tmp_path):
@@ -46,11 +39,41 @@ def test_cli_quick(tmp_path, capsys):
     assert (tmp_path / "drawing_inverse_joints.csv").exists()
 
 
-@pytest.mark.parametrize("name", ["drawing_simulation", "drawing_sensitivity",
-                                  "drawing_inverse"])
-def test_experiments_run_small(name, tmp_path):
-    result = _load(name).main(["--quick", "-o", str(tmp_path)])
-    assert result
+def _csv_rows(path):
+    with open(path, newline="", encoding="utf-8") as fh:
+        return list(csv.DictReader(fh))
+
+
+def test_simulation_experiment_small(experiment, tmp_path):
+    m = experiment("drawing_simulation").main(["--quick", "-o", str(tmp_path)])
+    # one motion per draw and per phase triple (three phases on a grid of phase_step_deg)
+    assert m["motions"] == m["draws"] * round(360.0 / m["phase_step_deg"]) ** 3
+    assert 0 <= m["degenerate_motions"] < m["motions"]
+    # the paper's Fig. 8 relation: out-of-phase motions lie closer to the horizontal
+    assert (m["fig8_mean_abs_elevation_out_of_phase_deg"]
+            < m["fig8_mean_abs_elevation_in_phase_deg"] <= 90.0)
+    written = json.loads((tmp_path / "drawing_metrics.json").read_text())
+    assert all(written[k] == pytest.approx(v) for k, v in m.items() if k in written)
+
+
+def test_sensitivity_experiment_small(experiment, tmp_path):
+    rows = experiment("drawing_sensitivity").main(["--quick", "-o", str(tmp_path)])
+    assert len(rows) == 2  # --quick: the default ranges and one variant
+    for row in rows:
+        assert 0.0 <= row["out_of_phase_deg"] < row["in_phase_deg"] <= 90.0, row["ranges"]
+    table = _csv_rows(tmp_path / "drawing_sensitivity.csv")
+    assert [r["ranges"] for r in table] == [r["ranges"] for r in rows]
+
+
+def test_inverse_experiment_small(experiment, tmp_path):
+    m = experiment("drawing_inverse").main(["--quick", "-o", str(tmp_path)])
+    table = _csv_rows(tmp_path / "drawing_inverse.csv")
+    assert m["inverse_requests"] == len(table) > 0
+    assert m["inverse_failed_low"] == sum(
+        r["status"] != "ok" and abs(float(r["elevation_deg"])) < 45
+        and r["centre"] != "out of reach" for r in table)
+    # the refined postures draw in the requested plane (tests/drawing/test_inverse.py: 5 deg)
+    assert m["inverse_max_plane_error_low_deg"] < 5.0
 
 
 def test_docs_example_runs_and_prints_two_thirds(capsys):

@@ -2,27 +2,16 @@
 
 from __future__ import annotations
 
-import importlib.util
 import re
 import socket
 import subprocess
 import sys
-from pathlib import Path
 
 import numpy as np
 import pytest
 import umsgpack
 
 from armposture.cli import main as cli_main
-
-ROOT = Path(__file__).resolve().parents[2]
-
-
-def _load(name: str):
-    spec = importlib.util.spec_from_file_location(name, ROOT / "experiments" / f"{name}.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
 
 
 def _commands(page: str) -> list[dict]:
@@ -85,14 +74,14 @@ def test_view_serves_on_loopback_then_stops():
         pass
 
 
-def test_view_criteria_experiment(tmp_path):
-    result = _load("view_criteria").main(["--targets", "2", "--out", str(tmp_path / "c.html")])
+def test_view_criteria_experiment(experiment, tmp_path):
+    result = experiment("view_criteria").main(["--targets", "2", "--out", str(tmp_path / "c.html")])
     assert result["path"].stat().st_size > 500_000
     assert all(-180 < s <= 180 for s in result["swivel_deg"]) and len(result["swivel_deg"]) == 2
 
 
-def test_view_reach_experiment(tmp_path):
-    result = _load("view_reach").main(["--frames", "5", "--out", str(tmp_path / "r.html")])
+def test_view_reach_experiment(experiment, tmp_path):
+    result = experiment("view_reach").main(["--frames", "5", "--out", str(tmp_path / "r.html")])
     commands = _commands(result["path"].read_text(encoding="utf-8"))
     anim = next(c for c in commands if c["type"] == "set_animation")
     ellipsoid = [a for a in anim["animations"] if a["path"].endswith("/manipulability")]

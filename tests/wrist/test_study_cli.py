@@ -1,6 +1,5 @@
 """The whole study (report section), the ``armposture wrist`` command and the experiments."""
 
-import importlib.util
 import json
 from pathlib import Path
 
@@ -60,32 +59,26 @@ def test_cli_wrist_missing_data_folder_is_one_line_error(tmp_path, capsys):
     assert capsys.readouterr().err.startswith("armposture wrist: error: --data")
 
 
-def load(name):
-    spec = importlib.util.spec_from_file_location(name, ROOT / "experiments" / f"{name}.py")
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod
-
-
-def test_experiment_gimbals(tmp_path):
-    out = load("wrist_gimbals_donders").main(["--quick", "-o", str(tmp_path)])
+def test_experiment_gimbals(experiment, tmp_path):
+    out = experiment("wrist_gimbals_donders").main(["--quick", "-o", str(tmp_path)])
     assert out["fick"]["coefficients"][4] == pytest.approx(-0.5, abs=1e-12)
     assert out["round_trip_near_pi"] < 1e-12
 
 
-def test_experiment_clock_game(tmp_path):
-    out = load("wrist_clock_game").main(["--quick", "-o", str(tmp_path)])
+def test_experiment_clock_game(experiment, tmp_path):
+    out = experiment("wrist_clock_game").main(["--quick", "-o", str(tmp_path)])
     c5 = [float(line.split(",")[2]) for line in out["sweep"][1:]]
     assert c5[-1] > 0.4 and c5[-1] > c5[0]
 
 
-def test_experiment_force_control(tmp_path):
-    out = load("wrist_force_control").main(["--quick", "-o", str(tmp_path)])
+def test_experiment_force_control(experiment, tmp_path):
+    out = experiment("wrist_force_control").main(["--quick", "-o", str(tmp_path)])
     assert out["identified"]["b_PS"] == pytest.approx(0.055, rel=0.05)
     assert out["perceived_inertia_FC3"]["200Hz_delay1"] == pytest.approx(0.004, rel=0.07)
 
 
-def test_experiment_real_recordings(tmp_path, shared_data):
-    out = load("wrist_real_recordings").main(["--data", str(shared_data), "-o", str(tmp_path)])
+def test_experiment_real_recordings(experiment, tmp_path, shared_data):
+    out = experiment("wrist_real_recordings").main(["--data", str(shared_data),
+                                                     "-o", str(tmp_path)])
     assert out["drill_missing"] == 106
     assert (tmp_path / "real_data.json").is_file()
