@@ -92,7 +92,16 @@ def joint_work(torque_start: Any, torque_end: Any, delta_q: Any) -> np.ndarray:
 
 
 def step_work(torque_start: Any, torque_end: Any, delta_q: Any) -> np.ndarray:
-    """Cost of one step, eq 103: ``sum_i |W_i|`` over the last axis [J]."""
+    """Cost of one step, eq 103: ``sum_i |W_i|`` over the last axis [J].
+
+    Args:
+        torque_start: ``T_k`` [N m], shape ``(..., n)`` (one column per joint).
+        torque_end: ``T_k+1`` [N m], broadcast with ``torque_start``.
+        delta_q: ``q_k+1 - q_k`` [rad], broadcast.
+
+    Returns:
+        ``sum_i |W_i|`` [J], the broadcast shape without its last axis.
+    """
     return np.sum(np.abs(joint_work(torque_start, torque_end, delta_q)), axis=-1)
 
 
@@ -215,8 +224,14 @@ def initial_state(
     filter); the joint trajectory at the constant swivel angle is differentiated by
     central differences with ``s = +-dt``.
 
+    Args:
+        arm: an :class:`armposture.Arm`.
+        smoothed: the filtered wrist trajectory (uniform time step ``dt`` [s]).
+        swivel: the swivel angle held over the three points [rad].
+        dynamics: the locked-wrist model (its joints give the 4 columns).
+
     Returns:
-        ``(q (4,), qd (4,), qdd (4,))``.
+        ``(q (4,), qd (4,), qdd (4,))`` of ``q1..q4`` [rad, rad/s, rad/s^2].
     """
     dt = float(smoothed.time[1] - smoothed.time[0])
     w, wd, wdd = smoothed.position[0], smoothed.velocity[0], smoothed.acceleration[0]

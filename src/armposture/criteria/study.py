@@ -76,6 +76,12 @@ def reachable_wrists(arm: Any, count: int, rng: np.random.Generator) -> np.ndarr
 def minimum_jerk_reach(start, end, duration: float = 1.0, rate: float = 100.0):
     """A simulated reach: straight line, minimum-jerk timing (Flash and Hogan 1985).
 
+    Args:
+        start: wrist at ``t = 0``, shape ``(3,)`` [m].
+        end: wrist at ``t = duration``, shape ``(3,)`` [m].
+        duration: movement time [s].
+        rate: sampling rate [Hz]; the samples are ``0, 1/rate, ...`` up to ``duration``.
+
     Returns:
         ``(time (n,), wrist (n, 3))`` [s, m].
     """

@@ -305,6 +305,11 @@ def cluster_frames(m1: np.ndarray, m2: np.ndarray, m3: np.ndarray) -> tuple[np.n
 
     Origin at ``m1``; x along ``m2 - m1``; z normal to the cluster plane; y = z x x.
 
+    Args:
+        m1: first marker, shape ``(frames, 3)`` [m], lab frame.
+        m2: second marker, shape ``(frames, 3)`` [m].
+        m3: third marker, shape ``(frames, 3)`` [m].
+
     Returns:
         ``(origin (frames, 3), rotation (frames, 3, 3))`` with columns the cluster axes
         in lab coordinates, so ``p_lab = origin + R @ p_cluster``.

@@ -72,6 +72,14 @@ def segment_lengths(proximal: np.ndarray, distal: np.ndarray) -> np.ndarray:
 def segment_length_stats(name: str, proximal: np.ndarray, distal: np.ndarray) -> SegmentLengthStats:
     """Constancy statistics of the segment ``proximal -> distal``.
 
+    Args:
+        name: segment name used in the statistics and in error messages.
+        proximal: proximal joint centre, shape ``(frames, 3)`` [m], NaN where missing.
+        distal: distal joint centre, shape ``(frames, 3)`` [m], NaN where missing.
+
+    Returns:
+        The statistics of the lengths [m] over the frames where both ends are seen.
+
     Raises:
         DegenerateFitError: fewer than two frames with both ends seen.
     """

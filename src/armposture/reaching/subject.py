@@ -183,7 +183,15 @@ def default_subjects(seed: int = 0, n: int = 5) -> list[SubjectModel]:
 
 
 def minimum_jerk(tau: np.ndarray) -> np.ndarray:
-    """Minimum-jerk position profile ``10 tau^3 - 15 tau^4 + 6 tau^5`` on [0, 1]."""
+    """Minimum-jerk position profile ``10 tau^3 - 15 tau^4 + 6 tau^5`` on [0, 1].
+
+    Args:
+        tau: normalised time ``t / duration``, any shape; before 0 the profile is
+            held at 0 and after 1 at 1 (rest before and after the movement).
+
+    Returns:
+        The fraction of the movement done, shape of ``tau``, in ``[0, 1]``.
+    """
     t = np.clip(tau, 0.0, 1.0)
     return t**3 * (10.0 - 15.0 * t + 6.0 * t * t)
 

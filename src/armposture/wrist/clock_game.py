@@ -81,7 +81,14 @@ def clock_targets(n_targets: int = 8, amplitude: float = np.radians(30.0)) -> np
 
 
 def min_jerk(tau) -> np.ndarray:
-    """Minimum-jerk position profile ``10 tau^3 - 15 tau^4 + 6 tau^5`` on ``[0, 1]``."""
+    """Minimum-jerk position profile ``10 tau^3 - 15 tau^4 + 6 tau^5`` on ``[0, 1]``.
+
+    Args:
+        tau: normalised time, any shape; held at 0 before 0 and at 1 after 1 (rest).
+
+    Returns:
+        The fraction of the movement done, shape of ``tau``.
+    """
     t = np.clip(np.asarray(tau, float), 0.0, 1.0)
     return t**3 * (10 - 15 * t + 6 * t * t)
 
