@@ -3,13 +3,14 @@
 from __future__ import annotations
 
 import contextlib
+import io
 import os
 import tempfile
 from collections.abc import Iterator
 from pathlib import Path
 from typing import IO
 
-__all__ = ["atomic_write", "atomic_write_text", "atomic_write_bytes"]
+__all__ = ["atomic_write", "atomic_write_text", "atomic_write_bytes", "atomic_write_figure"]
 
 
 @contextlib.contextmanager
@@ -58,3 +59,25 @@ def atomic_write_bytes(path: str | os.PathLike[str], data: bytes) -> None:
     """Write ``data`` to ``path`` atomically."""
     with atomic_write(path, "wb") as handle:
         handle.write(data)
+
+
+def atomic_write_figure(
+    path: str | os.PathLike[str], figure, *, format: str = "png", **savefig_kwargs
+) -> Path:
+    """Render a matplotlib figure in memory, then write it to ``path`` atomically.
+
+    The figure is neither shown nor closed; matplotlib is not imported here.
+
+    Args:
+        path: final file name.
+        figure: a ``matplotlib.figure.Figure``.
+        format: image format given to ``Figure.savefig`` (``"png"``).
+        **savefig_kwargs: passed to ``Figure.savefig`` (``dpi``, ``bbox_inches``, ...).
+
+    Returns:
+        ``path`` as a :class:`~pathlib.Path`.
+    """
+    buf = io.BytesIO()
+    figure.savefig(buf, format=format, **savefig_kwargs)
+    atomic_write_bytes(path, buf.getvalue())
+    return Path(path)

@@ -17,7 +17,6 @@ The functions are also used by ``experiments/criteria_*.py`` and the tests.
 
 from __future__ import annotations
 
-import io
 import math
 from dataclasses import dataclass
 from pathlib import Path
@@ -25,7 +24,7 @@ from typing import Any
 
 import numpy as np
 
-from ..io_utils import atomic_write, atomic_write_bytes
+from ..io_utils import atomic_write, atomic_write_figure
 from ..report import Comparison, Progress, Section
 
 __all__ = [
@@ -206,9 +205,7 @@ def _pyplot():
 
 
 def _save(fig, path: Path) -> Path:
-    buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=110, bbox_inches="tight")
-    atomic_write_bytes(path, buf.getvalue())
+    atomic_write_figure(path, fig, dpi=110, bbox_inches="tight")
     return path
 
 

@@ -25,7 +25,6 @@ counted) from every statistic.
 from __future__ import annotations
 
 import csv
-import io
 import json
 import warnings
 from collections.abc import Mapping, Sequence
@@ -35,7 +34,7 @@ from typing import Any
 
 import numpy as np
 
-from ..io_utils import atomic_write, atomic_write_bytes, atomic_write_text
+from ..io_utils import atomic_write, atomic_write_figure, atomic_write_text
 from ..report import Comparison, Progress, Section
 from .simulation import RandomRanges, SimulationResult, simulate
 
@@ -245,9 +244,7 @@ def correlations(result: SimulationResult) -> dict[str, float]:
 
 
 def _save_png(fig: Any, path: Path) -> Path:
-    buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=120, bbox_inches="tight")
-    atomic_write_bytes(path, buf.getvalue())
+    atomic_write_figure(path, fig, dpi=120, bbox_inches="tight")
     return path
 
 

@@ -49,7 +49,7 @@ from pathlib import Path
 import numpy as np
 
 from ..exceptions import ArmPostureError, InputError
-from ..io_utils import atomic_write_bytes, atomic_write_text
+from ..io_utils import atomic_write_figure, atomic_write_text
 from .gaps import GapReport, fill_gaps
 from .joint_centres import PRESETS, ArmMarkerMap, JointCentres, joint_centres
 from .recording import Recording
@@ -217,10 +217,8 @@ class RecordingAnalysis:
         b.legend(fontsize=7)
         a.set_title(f"{Path(self.source).name} ({self.preset})", fontsize=9)
         fig.tight_layout()
-        bio = io.BytesIO()
-        fig.savefig(bio, format="png", dpi=100)
+        atomic_write_figure(path, fig, dpi=100)
         plt.close(fig)
-        atomic_write_bytes(path, bio.getvalue())
 
 
 def _circular_stats(phi: np.ndarray) -> dict[str, float]:

@@ -7,13 +7,12 @@ data are simulated the title says so.
 
 from __future__ import annotations
 
-import io
 import math
 from pathlib import Path
 
 import numpy as np
 
-from ..io_utils import atomic_write_bytes
+from ..io_utils import atomic_write_figure
 from .protocol import PAPER_LABELS, PROTOCOL_TARGETS, WorkspaceGeometry, protocol_targets
 from .statistics import (
     MEAN_TARGET_THRESHOLDS_DEG,
@@ -49,10 +48,8 @@ def _plt():
 
 
 def _save(fig, path: Path) -> Path:
-    buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=110)
+    atomic_write_figure(path, fig, dpi=110)
     _plt().close(fig)
-    atomic_write_bytes(path, buf.getvalue())
     return Path(path)
 
 

@@ -21,7 +21,7 @@ import numpy as np
 
 from ..datasets import local_folder
 from ..exceptions import ArmPostureError
-from ..io_utils import atomic_write_bytes, atomic_write_text
+from ..io_utils import atomic_write_figure, atomic_write_text
 from ..report import Comparison, Progress, Section
 from .clock_game import PAPER_LIKE_SUBJECTS, ClockGame, robot_torsional_stiffness, simulate_trials
 from .donders import donders_surface, fit_donders
@@ -361,9 +361,7 @@ def _jsonable(x):
 
 
 def _save(fig, path: Path) -> None:
-    buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=110)
-    atomic_write_bytes(path, buf.getvalue())
+    atomic_write_figure(path, fig, dpi=110)
 
 
 def _surface_axes(ax, fit_coefs, lim_deg: float = 20.0, color="C0", alpha=0.25):
