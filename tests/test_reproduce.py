@@ -172,25 +172,28 @@ def test_refuses_to_overwrite_a_folder_that_is_not_a_report(tmp_path):
 
 
 def test_cli_quick_run_of_the_real_studies(tmp_path):
-    """The main job on the embedded defaults: every available study, small."""
+    """The main job on the embedded defaults: every study runs, small, and succeeds."""
     out = tmp_path / "report"
     t0 = time.perf_counter()
     r = subprocess.run([sys.executable, "-m", "armposture", "reproduce", "-o", str(out),
                         "--quick"], capture_output=True, text=True, timeout=300)
     elapsed = time.perf_counter() - t0
-    assert r.returncode in (0, 1), r.stderr
+    assert r.returncode in (0, 1), r.stderr  # 1: a study failed (checked below)
     page = (out / "index.html").read_text(encoding="utf-8")
     metrics = json.loads((out / "metrics.json").read_text(encoding="utf-8"))
     assert set(STUDIES) <= set(metrics["studies"])
-    for key, entry in metrics["studies"].items():
-        assert entry["status"] in ("ok", "not available", "failed", "skipped"), key
+    # every dependency of the studies is a dependency of the package: none may be
+    # "not available" or "failed" in a full install
+    not_ok = {k: (e["status"], e.get("error")) for k, e in metrics["studies"].items()
+              if e["status"] != "ok"}
+    assert not not_ok, not_ok
+    for entry in metrics["studies"].values():
         for fig in entry.get("figures", []):
             assert (out / fig).is_file(), fig
             assert f'src="{fig}"' in page
         for scene in entry.get("scenes", []):
             assert (out / scene).is_file()
-    failed = {k: e.get("error") for k, e in metrics["studies"].items() if e["status"] == "failed"}
-    assert r.returncode == (1 if failed else 0), (failed, r.stdout)
+    assert r.returncode == 0, r.stdout
     assert "report:" in r.stdout
     print(f"reproduce --quick: {elapsed:.1f} s, studies "
           f"{ {k: e['status'] for k, e in metrics['studies'].items()} }")
