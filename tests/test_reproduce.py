@@ -187,6 +187,8 @@ def test_cli_quick_run_of_the_real_studies(tmp_path):
     not_ok = {k: (e["status"], e.get("error")) for k, e in metrics["studies"].items()
               if e["status"] != "ok"}
     assert not not_ok, not_ok
+    # the reaching study really ran Criterion II (not only noted that it could not)
+    assert "reaching.criterion_two.max_deg" in metrics["studies"]["reaching"]["metrics"]
     for entry in metrics["studies"].values():
         for fig in entry.get("figures", []):
             assert (out / fig).is_file(), fig
