@@ -168,6 +168,7 @@ def _one(arm: Arm, wrist: np.ndarray, hand: np.ndarray | None) -> SwivelSet:
     n = np.array([f.nx, f.ny, f.nz], float)
     d = float(f.d)
     l1, l2 = ch.upper_arm_length, ch.forearm_length
+    # reach was validated by inverse_all above: the clips only remove rounding
     ca = float(np.clip((l1 * l1 + d * d - l2 * l2) / (2 * l1 * d), -1.0, 1.0))
     xc = float(np.clip(K.elbow_cosine(ch, d * d), -1.0, 1.0))
     elbow0 = _elbow_kernel(BATCH, f, *s, l1, ca, 1.0, 0.0)
