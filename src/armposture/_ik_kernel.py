@@ -67,11 +67,6 @@ def _unrotate(w: Vec, angle, v: Vec, xp) -> Vec:
             v[2] * c + k2 * s + w[2] * wv)
 
 
-def pk1(xp, w: Vec, p: Vec, q: Vec):
-    """Paden-Kahan subproblem 1: the angle about ``w`` that turns ``p`` towards ``q``."""
-    return xp.atan2(dot(w, cross(p, q)), dot(p, q) - dot(w, p) * dot(w, q))
-
-
 @dataclass(frozen=True)
 class Chain:
     """Constant geometry of the arm at ``q = 0`` (base frame), see the module doc.

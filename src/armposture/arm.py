@@ -278,9 +278,6 @@ class Arm:
         self._reach_lo = abs(l1 - l2) * (1.0 - GEOMETRY_TOLERANCE)
         self._reach_hi = (l1 + l2) * (1.0 + GEOMETRY_TOLERANCE)
         self._half_t = tuple(float(v) for v in self._half)
-        self._orthogonal_axes = all(
-            abs(float(np.dot(ax[i], ax[i + 1]))) < 1e-9 for i in (0, 1)
-        ) and (len(ax) < 7 or all(abs(float(np.dot(ax[i], ax[i + 1]))) < 1e-9 for i in (4, 5)))
         b = [(e, s, 0) for e in (1, -1) for s in (1, -1)]
         self._branches_pos = tuple(b)
         self._branches_full = tuple((e, s, w) for e, s, _ in b for w in (1, -1))
