@@ -53,6 +53,17 @@ def run(quick: bool = False) -> list[Result]:
             arm.inverse(wi, pi)
 
     single = best_time(singles, repeat=7, number=5) / len(ws)
+    q7 = arm.random_configurations(200, rng)
+    _, _, w7 = arm.joint_centres(q7)
+    phi7 = arm.swivel(q7)
+    hands = arm.hand_rotation(q7)
+    cases7 = [(w7[i].copy(), float(phi7[i]), hands[i].copy()) for i in range(200)]
+
+    def singles7():
+        for wi, pi, hi in cases7:
+            arm.inverse(wi, pi, hi)
+
+    single7 = best_time(singles7, repeat=5, number=3) / len(cases7)
     m = 20 if quick else 100
     start = 0.5 * (arm.lower_limits + arm.upper_limits)
     start[4:] = 0.0
@@ -72,4 +83,5 @@ def run(quick: bool = False) -> list[Result]:
                2e-6),
         Result("IK: analytic, single call (mean over 200 targets)", single, 1,
                "DLS CLIK (per pose)", baseline, 20e-6),
+        Result("IK: 7 joints with hand rotation, single call", single7, 1),
     ]

@@ -474,14 +474,17 @@ class Arm:
             g2w.append(g2b)
         return qs, [x, f.u_norm, d, stretch, lks, g2s, lkw, g2w]
 
-    def _inverse_scalar_default(self, wrist, swivel, q_reference, limits):
-        """:meth:`inverse` without hand rotation for one sample, in Python floats.
+    def _inverse_scalar_default(self, wrist, swivel, q_reference, limits, hand=None):
+        """:meth:`inverse` for one sample, in Python floats.
 
         The hot path of a controller: straight-line, the same arithmetic as
         :meth:`_solve` (so the bits equal the batch), elbow roots outside the limits
-        skipped early. Returns None when the sample is degenerate or has no valid
-        branch, so that the batch path raises the specific error.
+        skipped early. ``hand`` is the hand rotation as nested lists (or None).
+        Returns None when the sample is degenerate or has no valid branch, so that
+        the batch path raises the specific error.
         """
+        if hand is not None and not _is_rotation_lists(hand):
+            return None
         try:
             vals = wrist.tolist() if isinstance(wrist, np.ndarray) else wrist
             wx, wy, wz = float(vals[0]), float(vals[1]), float(vals[2])
@@ -515,7 +518,7 @@ class Arm:
         tol = LIMIT_TOLERANCE
         check = limits == "raise"
         mid, half = self._mid_t, self._half_t
-        if check and not self._tail_within:
+        if check and hand is None and not self._tail_within:
             return None
         best, best_cost = None, math.inf
         acos_x = K.elbow_half_angle(_SC, xc)
@@ -532,6 +535,23 @@ class Arm:
                 return None
             rc = K.apply_r(e, fr, ch.axes[2])
             rt = K.apply_r(e, fr, ch.t_shoulder)
+            wrist_roots = None
+            if hand is not None:
+                # the shoulder rotation is the same for both shoulder roots, so are
+                # the wrist vectors and the two wrist roots
+                wv = K.wrist_vectors(_SC, ch, e, fr, q4_raw, hand)
+                wrist_roots = []
+                for t5, t6, t7, g2w, _ in K.euler3_pair(_SC, ch.wrist_euler, wv[0], wv[1]):
+                    if g2w < -1e-9:
+                        return None
+                    qw = [_wrap_into(_SC, t5, lo[4], hi[4]), _wrap_into(_SC, t6, lo[5], hi[5]),
+                          _wrap_into(_SC, t7, lo[6], hi[6])]
+                    if check and not all(lo[j] - tol <= qw[j - 4] <= hi[j] + tol
+                                         for j in (4, 5, 6)):
+                        continue
+                    wrist_roots.append(qw)
+                if not wrist_roots:
+                    continue
             for t1, t2, t3, g2, _ in K.euler3_pair(_SC, ch.shoulder_euler, rc, rt):
                 if g2 < -1e-9:
                     return None
@@ -558,11 +578,23 @@ class Arm:
                     for j in range(4):
                         dv = (q[j] - q_reference[j] + math.pi) % TWO_PI - math.pi
                         cost += dv * dv
-                if cost < best_cost:
-                    best, best_cost = q, cost
+                if wrist_roots is None:
+                    if cost < best_cost:
+                        best, best_cost = q + self._tail, cost
+                    continue
+                for qw in wrist_roots:
+                    cw = cost
+                    for j in (4, 5, 6):
+                        if q_reference is None:
+                            z = (qw[j - 4] - mid[j]) / half[j]
+                        else:
+                            z = (qw[j - 4] - q_reference[j] + math.pi) % TWO_PI - math.pi
+                        cw += z * z
+                    if cw < best_cost:
+                        best, best_cost = q + qw, cw
         if best is None:
             return None
-        return np.array(best + self._tail)
+        return np.array(best)
 
     def _scalar_ok(self, diag) -> bool:
         """Fast check of the scalar diagnostics.
@@ -795,13 +827,17 @@ class Arm:
         """
         if limits not in ("raise", "ignore"):
             raise InputError(f"limits must be 'raise' or 'ignore', got {limits!r}.")
-        if hand_rotation is None and _is_single(wrist, swivel):
+        hand_single = hand_rotation is None or (
+            isinstance(hand_rotation, np.ndarray) and hand_rotation.shape == (3, 3)
+            and self.has_hand)
+        if hand_single and _is_single(wrist, swivel):
             ref = None
             if q_reference is not None:
                 ref = self._check_q(q_reference)
                 ref = [float(v) for v in ref] if ref.shape == (self.nq,) else None
             if q_reference is None or ref is not None:
-                q = self._inverse_scalar_default(wrist, swivel, ref, limits)
+                hand = None if hand_rotation is None else hand_rotation.tolist()
+                q = self._inverse_scalar_default(wrist, swivel, ref, limits, hand)
                 if q is not None:
                     return q
         sol = self.inverse_all(wrist, swivel, hand_rotation)
@@ -849,6 +885,19 @@ class Arm:
         from .feasible import feasible_swivel
 
         return feasible_swivel(self, wrist, hand_rotation)
+
+
+def _is_rotation_lists(h: list) -> bool:
+    """Finite, orthonormal within ``ROTATION_TOLERANCE``, determinant +1 (3x3 lists)."""
+    for i in range(3):
+        for j in range(i, 3):
+            dot = h[0][i] * h[0][j] + h[1][i] * h[1][j] + h[2][i] * h[2][j]
+            if not abs(dot - (1.0 if i == j else 0.0)) <= ROTATION_TOLERANCE:
+                return False
+    det = (h[0][0] * (h[1][1] * h[2][2] - h[1][2] * h[2][1])
+           - h[0][1] * (h[1][0] * h[2][2] - h[1][2] * h[2][0])
+           + h[0][2] * (h[1][0] * h[2][1] - h[1][1] * h[2][0]))
+    return det > 0.0
 
 
 def _is_single(wrist: Any, swivel: Any) -> bool:

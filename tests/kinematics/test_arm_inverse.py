@@ -82,7 +82,9 @@ def test_batch_equals_loop_exactly(exo):
     all_b = exo.inverse_all(w, phi, hand).q
     pos_b = exo.inverse_all(w, phi).q
     default_b = exo.inverse(w, phi, limits="ignore")
+    hand_b = exo.inverse(w, phi, hand)
     for i in range(200):
+        assert np.array_equal(exo.inverse(w[i], phi[i], hand[i]), hand_b[i])
         assert np.array_equal(exo.inverse_all(w[i], phi[i], hand[i]).q, all_b[i])
         assert np.array_equal(exo.inverse_all(w[i], phi[i]).q, pos_b[i])
         assert np.array_equal(exo.inverse(w[i], phi[i], limits="ignore"), default_b[i])
