@@ -106,10 +106,16 @@ def _roots(a: float, b: float, c: float) -> list[float]:
     return [math.remainder(base + half, 2 * math.pi), math.remainder(base - half, 2 * math.pi)]
 
 
+def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Cross product of two 3-vectors (``np.cross`` costs ~10 us on tiny arrays)."""
+    return np.array(K.cross((float(a[0]), float(a[1]), float(a[2])),
+                            (float(b[0]), float(b[1]), float(b[2]))))
+
+
 def _rot_coefficients(n: np.ndarray, y: np.ndarray, sign: float) -> np.ndarray:
     """Coefficients ``(cos, sin, 1)`` of ``Rot(n, sign*phi) y``, shape (3, 3)."""
     ny = float(np.dot(n, y))
-    return np.stack([y - n * ny, sign * np.cross(n, y), n * ny])
+    return np.stack([y - n * ny, sign * _cross(n, y), n * ny])
 
 
 def _chain_equations(axes, lims, ell_c: np.ndarray, ell_a: np.ndarray):
@@ -120,9 +126,9 @@ def _chain_equations(axes, lims, ell_c: np.ndarray, ell_a: np.ndarray):
     """
     a, b, c = (np.asarray(v) for v in axes)
     out = []
-    axb = np.cross(a, b)
-    cxb = np.cross(c, b)
-    bxc = np.cross(b, c)
+    axb = _cross(a, b)
+    cxb = _cross(c, b)
+    bxc = _cross(b, c)
     rc_a = ell_c @ a  # a . R c
     rc_b = ell_c @ b
     rc_axb = ell_c @ axb
