@@ -15,14 +15,18 @@ def _python_blocks() -> list[str]:
 
 
 def test_quick_start_runs_and_prints_what_the_comments_say():
-    block = _python_blocks()[0]
+    quick, stream = _python_blocks()[:2]
     out = io.StringIO()
+    namespace: dict = {}
     with contextlib.redirect_stdout(out):
-        exec(compile(block, "README quick start", "exec"), {})
+        exec(compile(quick, "README quick start", "exec"), namespace)
+        exec(compile(stream, "README streaming", "exec"), namespace)
     lines = out.getvalue().splitlines()
     assert lines[0].startswith("True") and "-0.5" in lines[0]
     assert abs(float(lines[1]) + 0.5) < 1e-9
     assert lines[2].startswith("SwivelSet(")
+    swivel, shape = lines[3].split(" ", 1)
+    assert -3.15 < float(swivel) < 3.15 and shape == "(7,)"
 
 
 def test_readme_names_the_commands_that_exist():
