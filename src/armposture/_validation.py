@@ -11,9 +11,9 @@ from typing import Any
 
 import numpy as np
 
-from .exceptions import NonFiniteError, ShapeError
+from .exceptions import InputError, NonFiniteError, ShapeError
 
-__all__ = ["as_array", "as_vectors", "check_finite"]
+__all__ = ["as_array", "as_vectors", "as_broadcast_vectors", "check_finite"]
 
 
 def check_finite(value: np.ndarray, name: str) -> np.ndarray:
@@ -75,3 +75,25 @@ def as_vectors(value: Any, name: str, size: int = 3, *, finite: bool = True) -> 
             f"got shape {arr.shape}."
         )
     return arr
+
+
+def as_broadcast_vectors(size: int = 3, **named: Any) -> list[np.ndarray]:
+    """Check several ``(..., size)`` arrays and broadcast them together.
+
+    Args:
+        size: required length of the last axis.
+        **named: the arrays, by argument name (the names appear in messages).
+
+    Returns:
+        The float64 arrays, broadcast to one shape, in the order given.
+
+    Raises:
+        ShapeError, NonFiniteError: a malformed array.
+        InputError: the shapes do not broadcast.
+    """
+    arrays = [as_vectors(value, name, size) for name, value in named.items()]
+    try:
+        return list(np.broadcast_arrays(*arrays))
+    except ValueError:
+        shapes = ", ".join(f"{n} {a.shape}" for n, a in zip(named, arrays, strict=True))
+        raise InputError(f"shapes do not broadcast: {shapes}.") from None

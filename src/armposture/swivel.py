@@ -35,7 +35,7 @@ from typing import Any, NamedTuple
 
 import numpy as np
 
-from ._validation import as_array, as_vectors
+from ._validation import as_array, as_broadcast_vectors, as_vectors
 from .conventions import SWIVEL_REFERENCE
 from .exceptions import InputError, SingularConfigurationError, UnreachableError
 
@@ -257,15 +257,7 @@ def swivel_angle(
         >>> float(armposture.swivel_angle([0, 0, 0], [0.0, 0.1, -0.25], [0, 0.5, 0]))
         0.0
     """
-    s = as_vectors(shoulder, "shoulder")
-    e = as_vectors(elbow, "elbow")
-    w = as_vectors(wrist, "wrist")
-    try:
-        s, e, w = np.broadcast_arrays(s, e, w)
-    except ValueError:
-        raise InputError(
-            f"shoulder, elbow and wrist shapes {s.shape}, {e.shape}, {w.shape} do not broadcast."
-        ) from None
+    s, e, w = as_broadcast_vectors(shoulder=shoulder, elbow=elbow, wrist=wrist)
     ax, ay, az = _reference(reference)
     with np.errstate(invalid="ignore", divide="ignore"):  # degenerate cases raise below
         f = _frame_kernel(BATCH, s[..., 0], s[..., 1], s[..., 2], w[..., 0], w[..., 1],
@@ -330,12 +322,7 @@ def elbow_circle(
 
 
 def _elbow_inputs(shoulder, wrist, upper_arm_length, forearm_length, reference):
-    s = as_vectors(shoulder, "shoulder")
-    w = as_vectors(wrist, "wrist")
-    try:
-        s, w = np.broadcast_arrays(s, w)
-    except ValueError:
-        raise InputError(f"shoulder {s.shape} and wrist {w.shape} do not broadcast.") from None
+    s, w = as_broadcast_vectors(shoulder=shoulder, wrist=wrist)
     l1 = float(as_array(upper_arm_length, "upper_arm_length"))
     l2 = float(as_array(forearm_length, "forearm_length"))
     if l1 <= 0.0 or l2 <= 0.0:

@@ -119,3 +119,8 @@ def test_wrist_at_shoulder_and_bad_arrays():
         swivel_angle(np.zeros(3), [0.1, 0], [0.2, 0.2, 0.0])
     with pytest.raises(armposture.InputError, match="positive"):
         elbow_position(np.zeros(3), [0.3, 0, 0], 0.0, -0.3, 0.25)
+
+
+def test_shapes_that_do_not_broadcast_are_named():
+    with pytest.raises(armposture.InputError, match=r"shoulder \(2, 3\), elbow \(3, 3\)"):
+        swivel_angle(np.zeros((2, 3)), np.ones((3, 3)), [0.0, 1.0, 0.0])

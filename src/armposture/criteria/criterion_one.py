@@ -48,7 +48,7 @@ from typing import Any
 
 import numpy as np
 
-from .._validation import as_vectors
+from .._validation import as_broadcast_vectors, as_vectors
 from ..exceptions import InputError, SingularConfigurationError, UnreachableError
 from ..swivel import (
     BATCH,
@@ -124,16 +124,7 @@ def criterion_one(
         -1.0067
     """
     elbow = _check_elbow(elbow)
-    s = as_vectors(shoulder, "shoulder")
-    w = as_vectors(wrist, "wrist")
-    m = as_vectors(target, "target")
-    try:
-        s, w, m = np.broadcast_arrays(s, w, m)
-    except ValueError:
-        raise InputError(
-            f"shoulder, wrist and target shapes {s.shape}, {w.shape}, {m.shape} do not "
-            "broadcast."
-        ) from None
+    s, w, m = as_broadcast_vectors(shoulder=shoulder, wrist=wrist, target=target)
     ax, ay, az = _reference(reference)
     with np.errstate(invalid="ignore", divide="ignore"):  # degenerate frames raise below
         f = _frame_kernel(BATCH, s[..., 0], s[..., 1], s[..., 2], w[..., 0], w[..., 1],
