@@ -100,11 +100,9 @@ def _wrap_into(xp, q, lo, hi):
     return q1 - TWO_PI * use_below
 
 
-class _BranchSigns:
+def _branch_sign_arrays(branches) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Branch signs as arrays of shape ``(B,)`` for the batched kernel."""
-
-    def __init__(self, branches) -> None:
-        self.arrays = tuple(np.array([b[k] for b in branches], float) for k in range(3))
+    return tuple(np.array([b[k] for b in branches], float) for k in range(3))
 
 
 class _Scalar(type(SCALAR)):
@@ -733,7 +731,7 @@ class Arm:
             with np.errstate(all="ignore"):  # degenerate samples are diagnosed below
                 qs, diag = self._solve(_BA, w[:, 0][col], w[:, 1][col], w[:, 2][col],
                                        np.cos(phi)[col], np.sin(phi)[col], hand,
-                                       [_BranchSigns(branches).arrays])
+                                       [_branch_sign_arrays(branches)])
             per_branch = [np.broadcast_to(np.asarray(v[0], float), (n, nb)) for v in diag[3:]]
             q_cols = [[qs[0][j][:, b] for j in range(len(qs[0]))] for b in range(nb)]
         else:
