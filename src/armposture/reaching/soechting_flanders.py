@@ -50,17 +50,16 @@ variability above **by construction**.
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 
-from .._validation import as_vectors, side_sign
+from .._validation import as_vectors, check_fields, side_sign
 from ..exceptions import InputError
 from ..kinematics.swivel import swivel_angle
 from ..model.anthropometry import check_height
-from .subject import SubjectLengths
+from .subject import _PAPER_BODIES, _SHARED_FIELD_KINDS, _Body, _Measurement
 
 __all__ = [
     "SOECHTING_FLANDERS_1989_DEG",
@@ -212,43 +211,30 @@ def fingertip_axis_swivel(
 
 
 @dataclass(frozen=True)
-class IndependentSubject(SubjectLengths):
+class _SoechtingFlandersPosture(_Body):
+    """The posture fields of :class:`IndependentSubject` (after the body fields)."""
+
+    offsets_deg: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 0.0)
+    trial_sd_deg: float = DEFAULT_TRIAL_SD_DEG
+
+
+@dataclass(frozen=True)
+class IndependentSubject(_Measurement, _SoechtingFlandersPosture):
     """A SIMULATED subject whose posture follows Soechting and Flanders (1989).
 
+    Fields in the order ``name, height, body_mass, sex, offsets_deg, trial_sd_deg,
+    marker_noise, pointing_sd, rate, upper_arm_length, forearm_length, hand_length``;
+    all but the two below are those of :class:`~armposture.reaching.SubjectModel`.
+
     Attributes:
-        name: subject label.
-        height: stature [m].
-        body_mass: body mass [kg].
-        sex: ``"male"`` or ``"female"``.
         offsets_deg: subject offsets of ``(theta, eta, beta, alpha)`` [deg] (our choice).
         trial_sd_deg: trial-to-trial SD of each angle, start and end postures [deg]
             (our choice, see the module docstring).
-        marker_noise: measurement noise SD per coordinate [m].
-        pointing_sd: fingertip scatter about the target centre, per coordinate [m].
-        rate: sampling rate [Hz].
-        upper_arm_length, forearm_length, hand_length: segments [m] (None: from
-            height, Drillis and Contini as in :class:`~armposture.reaching.SubjectModel`).
     """
 
-    name: str
-    height: float = 1.75
-    body_mass: float = 75.0
-    sex: str = "male"
-    offsets_deg: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 0.0)
-    trial_sd_deg: float = DEFAULT_TRIAL_SD_DEG
-    marker_noise: float = 0.002
-    pointing_sd: float = 0.003
-    rate: float = 50.0
-    upper_arm_length: float | None = None
-    forearm_length: float | None = None
-    hand_length: float | None = None
-
     def __post_init__(self) -> None:
+        check_fields(self, **_SHARED_FIELD_KINDS, trial_sd_deg="non-negative")
         check_height(self.height)
-        if not (math.isfinite(self.rate) and self.rate > 0):
-            raise InputError(f"IndependentSubject.rate must be positive [Hz], got {self.rate!r}")
-        if not (math.isfinite(self.trial_sd_deg) and self.trial_sd_deg >= 0):
-            raise InputError(f"trial_sd_deg must be >= 0 [deg], got {self.trial_sd_deg!r}")
 
     model = INDEPENDENT_MODEL
 
@@ -287,13 +273,11 @@ def default_independent_subjects(seed: int = 0, n: int = 5) -> list[IndependentS
     choice: the sources give no between-subject spread).
     """
     rng = np.random.default_rng(seed)
-    body = [(1.80, 80.0, "male"), (1.75, 72.0, "male"), (1.70, 66.0, "male"),
-            (1.66, 58.0, "female"), (1.60, 54.0, "female")]
-    if not 1 <= n <= len(body):
-        raise InputError(f"n must be 1-{len(body)}, got {n}")
+    if not 1 <= n <= len(_PAPER_BODIES):
+        raise InputError(f"n must be 1-{len(_PAPER_BODIES)}, got {n}")
     out = []
     for i in range(n):
-        h, m, sex = body[i]
+        h, m, sex = _PAPER_BODIES[i]
         o = [float(v) for v in rng.normal(scale=DEFAULT_SUBJECT_SD_DEG, size=4)]
         out.append(IndependentSubject(f"S{i + 1}", h, m, sex, (o[0], o[1], o[2], o[3])))
     return out

@@ -137,8 +137,62 @@ class SubjectLengths:
         return np.asarray(mouth_target(self.height, "right"), dtype=np.float64)
 
 
+#: Statures [m], body masses [kg] and sexes of the paper's five subjects (three men,
+#: two women), the bodies of :func:`default_subjects` and
+#: :func:`~armposture.reaching.soechting_flanders.default_independent_subjects`.
+_PAPER_BODIES: tuple[tuple[float, float, str], ...] = (
+    (1.80, 80.0, "male"), (1.75, 72.0, "male"), (1.70, 66.0, "male"),
+    (1.66, 58.0, "female"), (1.60, 54.0, "female"))
+
+
 @dataclass(frozen=True)
-class SubjectModel(SubjectLengths):
+class _Body:
+    """The first fields of every simulated subject: its label and body."""
+
+    name: str
+    height: float = 1.75
+    body_mass: float = 75.0
+    sex: str = "male"
+
+
+@dataclass(frozen=True)
+class _Measurement(SubjectLengths):
+    """The last fields of every simulated subject: measurement and segment lengths.
+
+    A subject class lists it first among its bases, after the posture fields'
+    class, so that these fields come after the posture fields (a dataclass orders
+    the fields of its bases from the last base to the first).
+    """
+
+    marker_noise: float = 0.002
+    pointing_sd: float = 0.003
+    rate: float = 50.0
+    upper_arm_length: float | None = None
+    forearm_length: float | None = None
+    hand_length: float | None = None
+
+
+#: :func:`~armposture._validation.check_fields` kinds of the fields of
+#: :class:`_Body` and :class:`_Measurement`.
+_SHARED_FIELD_KINDS: dict[str, str] = {
+    "name": "text", "height": "positive", "body_mass": "positive", "sex": "text",
+    "marker_noise": "non-negative", "pointing_sd": "non-negative", "rate": "positive",
+    "upper_arm_length": "positive or None", "forearm_length": "positive or None",
+    "hand_length": "positive or None"}
+
+
+@dataclass(frozen=True)
+class _LoweredCriterionOne(_Body):
+    """The posture fields of :class:`SubjectModel` (after the body fields)."""
+
+    lowering: tuple[float, float, float] = (math.radians(20.0), 0.0, 0.0)
+    hysteresis: float = 0.15
+    bump: float = math.radians(10.0)
+    trial_sd: float = math.radians(3.75)
+
+
+@dataclass(frozen=True)
+class SubjectModel(_Measurement, _LoweredCriterionOne):
     """Parameters of one simulated subject (lengths [m], angles [rad], times [s]).
 
     Attributes:
@@ -155,30 +209,13 @@ class SubjectModel(SubjectLengths):
         marker_noise: measurement noise SD per coordinate [m].
         pointing_sd: fingertip scatter about the target centre, per coordinate [m].
         rate: sampling rate [Hz].
-        upper_arm_length, forearm_length, hand_length: segments [m] (None: from height).
+        upper_arm_length, forearm_length, hand_length: segments [m] (None: from
+            height, Drillis and Contini).
     """
 
-    name: str
-    height: float = 1.75
-    body_mass: float = 75.0
-    sex: str = "male"
-    lowering: tuple[float, float, float] = (math.radians(20.0), 0.0, 0.0)
-    hysteresis: float = 0.15
-    bump: float = math.radians(10.0)
-    trial_sd: float = math.radians(3.75)
-    marker_noise: float = 0.002
-    pointing_sd: float = 0.003
-    rate: float = 50.0
-    upper_arm_length: float | None = None
-    forearm_length: float | None = None
-    hand_length: float | None = None
-
     def __post_init__(self) -> None:
-        check_fields(self, name="text", height="positive", body_mass="positive", sex="text",
-                     hysteresis="non-negative", bump="real", trial_sd="non-negative",
-                     marker_noise="non-negative", pointing_sd="non-negative",
-                     rate="positive", upper_arm_length="positive or None",
-                     forearm_length="positive or None", hand_length="positive or None")
+        check_fields(self, **_SHARED_FIELD_KINDS, hysteresis="non-negative", bump="real",
+                     trial_sd="non-negative")
 
 
 
@@ -221,14 +258,12 @@ def default_subjects(seed: int = 0, n: int = 5) -> list[SubjectModel]:
     +-25 deg/m, hysteresis 0.05-0.3, transport bump +-20 deg/m.
     """
     rng = np.random.default_rng(as_int(seed, "seed", low=0))
-    body = [(1.80, 80.0, "male"), (1.75, 72.0, "male"), (1.70, 66.0, "male"),
-            (1.66, 58.0, "female"), (1.60, 54.0, "female")]
     n = as_int(n, "n")
-    if not 1 <= n <= len(body):
-        raise InputError(f"n must be 1-{len(body)}, got {n}")
+    if not 1 <= n <= len(_PAPER_BODIES):
+        raise InputError(f"n must be 1-{len(_PAPER_BODIES)}, got {n}")
     out = []
     for i in range(n):
-        h, m, sex = body[i]
+        h, m, sex = _PAPER_BODIES[i]
         out.append(
             SubjectModel(
                 name=f"S{i + 1}",
