@@ -1,7 +1,7 @@
 """The independent SIMULATED subject: Soechting-Flanders 1989 regression on the EXO-UL7 arm."""
 
 import math
-from dataclasses import replace
+from dataclasses import fields, replace
 
 import numpy as np
 import pytest
@@ -143,7 +143,19 @@ def test_bad_subject_parameters_are_refused():
         IndependentSubject("S", rate=-1.0)
     with pytest.raises(InputError, match="trial_sd_deg"):
         IndependentSubject("S", trial_sd_deg=float("nan"))
+    with pytest.raises(InputError, match="marker_noise"):
+        IndependentSubject("S", marker_noise=-0.001)
     with pytest.raises(InputError, match="last axis of 4"):
         orientation_angles([0.0, 0.5, 0.0], offsets_deg=(1.0, 2.0))
     with pytest.raises(InputError, match="side"):
         orientation_angles([0.0, 0.5, 0.0], side="up")
+
+
+def test_subject_fields_keep_their_documented_order():
+    # positional construction (as default_independent_subjects does) depends on it
+    assert [f.name for f in fields(IndependentSubject)] == [
+        "name", "height", "body_mass", "sex", "offsets_deg", "trial_sd_deg", "marker_noise",
+        "pointing_sd", "rate", "upper_arm_length", "forearm_length", "hand_length"]
+    s = IndependentSubject("S", 1.6, 60.0, "female", (1.0, 2.0, 3.0, 4.0), 2.0, 0.001)
+    assert (s.height, s.sex, s.offsets_deg, s.trial_sd_deg, s.marker_noise) == (
+        1.6, "female", (1.0, 2.0, 3.0, 4.0), 2.0, 0.001)
