@@ -37,6 +37,7 @@ from __future__ import annotations
 import math
 import os
 from pathlib import Path
+from typing import TypedDict, Unpack
 
 import numpy as np
 
@@ -63,6 +64,7 @@ __all__ = [
     "DEFAULT_SEX",
     "exo_ul7_urdf",
     "write_exo_ul7_urdf",
+    "ArmBody",
     "default_urdf_path",
     "hand_distal_axis",
     "hand_palmar_axis",
@@ -237,6 +239,19 @@ def _cylinder(radius: float, length: float) -> str:
     return f'<cylinder radius="{_f(radius)}" length="{_f(length)}"/>'
 
 
+class ArmBody(TypedDict, total=False):
+    """The subject's body keywords of :func:`exo_ul7_urdf`, for functions that pass them on.
+
+    Each is optional, with the default and meaning of :func:`exo_ul7_urdf`.
+    """
+
+    body_mass: float
+    height: float
+    upper_arm_length: float | None
+    forearm_length: float | None
+    sex: str
+
+
 def exo_ul7_urdf(
     side: str = "right",
     *,
@@ -386,14 +401,7 @@ def _rotation_z_to(direction: np.ndarray) -> np.ndarray:
 
 
 def write_exo_ul7_urdf(
-    path: str | os.PathLike[str],
-    side: str = "right",
-    *,
-    body_mass: float = DEFAULT_BODY_MASS,
-    height: float = DEFAULT_HEIGHT,
-    upper_arm_length: float | None = None,
-    forearm_length: float | None = None,
-    sex: str = DEFAULT_SEX,
+    path: str | os.PathLike[str], side: str = "right", **body: Unpack[ArmBody]
 ) -> Path:
     """Write :func:`exo_ul7_urdf` to ``path`` atomically and return the path.
 
@@ -403,23 +411,14 @@ def write_exo_ul7_urdf(
     Args:
         path: output file (parent folders are created).
         side: ``"right"`` or ``"left"``.
-        body_mass: [kg].
-        height: [m].
-        upper_arm_length: L1 [m]; None to scale from height.
-        forearm_length: L2 [m]; None to scale from height.
-        sex: ``"male"`` or ``"female"``.
+        **body: the keywords of :func:`exo_ul7_urdf` (:class:`ArmBody`: ``body_mass``,
+            ``height``, ``upper_arm_length``, ``forearm_length``, ``sex``), with its
+            defaults.
 
     Returns:
         ``path`` as a :class:`~pathlib.Path`.
     """
-    text = exo_ul7_urdf(
-        side,
-        body_mass=body_mass,
-        height=height,
-        upper_arm_length=upper_arm_length,
-        forearm_length=forearm_length,
-        sex=sex,
-    )
+    text = exo_ul7_urdf(side, **body)
     path = Path(path)
     atomic_write_text(path, text)
     return path
