@@ -24,11 +24,22 @@ in the original (not log) scale by iteratively reweighted least squares with
 bisquare weights, derivatives from a Savitzky-Golay filter of the positions for
 recordings (order 4, 17 samples, their choice) or spectral for exact closed
 trajectories. ``beta = 1 - exponent`` (1/3 for the 2/3 law).
+
+Example, both fits of an exact harmonic ellipse (the 2/3 law holds exactly):
+
+    >>> import numpy as np
+    >>> t = np.linspace(0.0, 1.0, 200, endpoint=False)
+    >>> w = 2 * np.pi * t
+    >>> ellipse = np.stack([0.2 * np.cos(w), 0.1 * np.sin(w), 0 * w], axis=1)
+    >>> round(fit_power_law(t, ellipse).exponent, 9)
+    0.666666667
+    >>> round(fit_speed_curvature(t, ellipse).beta, 9)
+    0.333333333
 """
 
 from __future__ import annotations
 
-from typing import Any, Literal, NamedTuple
+from typing import Any, Literal, NamedTuple, TypedDict, Unpack
 
 import numpy as np
 
@@ -38,6 +49,7 @@ from ._trajectory import Closed, check_closed, check_time_values
 
 __all__ = [
     "PowerLawFit",
+    "DerivativeOptions",
     "velocity_acceleration",
     "tangential_velocity",
     "curvature",
@@ -48,6 +60,18 @@ __all__ = [
 ]
 
 Method = Literal["auto", "spectral", "gradient"]
+
+
+class DerivativeOptions(TypedDict, total=False):
+    """The keywords of :func:`velocity_acceleration`, for the functions built on it.
+
+    Each is optional, with the meaning and default of :func:`velocity_acceleration`:
+    ``method`` (``"auto"``), ``max_harmonic`` (None), ``cycles`` (None).
+    """
+
+    method: Method
+    max_harmonic: int | None
+    cycles: int | None
 
 
 class PowerLawFit(NamedTuple):
@@ -130,8 +154,9 @@ def velocity_acceleration(
     return vel, np.gradient(vel, t, axis=0, edge_order=2)
 
 
-def _speed_and_cross(time: Any, positions: Any, **kw: Any) -> tuple[np.ndarray, np.ndarray]:
-    vel, acc = velocity_acceleration(time, positions, **kw)
+def _speed_and_cross(time: Any, positions: Any, **options: Unpack[DerivativeOptions]
+                     ) -> tuple[np.ndarray, np.ndarray]:
+    vel, acc = velocity_acceleration(time, positions, **options)
     return np.linalg.norm(vel, axis=1), np.linalg.norm(np.cross(vel, acc), axis=1)
 
 
@@ -172,61 +197,58 @@ def _defined_log_curvature(
     return ok, log_k
 
 
-def tangential_velocity(time: Any, positions: Any, **kwargs: Any) -> np.ndarray:
+def tangential_velocity(time: Any, positions: Any, **options: Unpack[DerivativeOptions]
+                        ) -> np.ndarray:
     """Tangential velocity (speed along the path) ``v = |V|``.
 
     Args:
         time: shape ``(frames,)`` [s].
         positions: shape ``(frames, 3)`` [m].
-        **kwargs: ``method``, ``max_harmonic``, ``cycles`` of
+        **options: ``method``, ``max_harmonic``, ``cycles`` of
             :func:`velocity_acceleration`.
 
     Returns:
         Shape ``(frames,)`` [m/s].
     """
-    vel, _ = velocity_acceleration(time, positions, **kwargs)
+    vel, _ = velocity_acceleration(time, positions, **options)
     return np.linalg.norm(vel, axis=1)
 
 
-def curvature(time: Any, positions: Any, **kwargs: Any) -> np.ndarray:
+def curvature(time: Any, positions: Any, **options: Unpack[DerivativeOptions]) -> np.ndarray:
     """Curvature ``kappa = |V x A| / |V|^3`` of the path.
 
     Args:
         time: shape ``(frames,)`` [s].
         positions: shape ``(frames, 3)`` [m].
-        **kwargs: see :func:`tangential_velocity`.
+        **options: see :func:`tangential_velocity`.
 
     Returns:
         Shape ``(frames,)`` [1/m]; ``inf`` where the speed is zero (a cusp).
     """
-    v, cross = _speed_and_cross(time, positions, **kwargs)
+    v, cross = _speed_and_cross(time, positions, **options)
     with np.errstate(divide="ignore", invalid="ignore"):
         return cross / v**3
 
 
-def angular_velocity(time: Any, positions: Any, **kwargs: Any) -> np.ndarray:
+def angular_velocity(time: Any, positions: Any, **options: Unpack[DerivativeOptions]
+                     ) -> np.ndarray:
     """Angular velocity of the tangent, ``omega = v kappa = |V x A| / |V|^2``.
 
     Args:
         time: shape ``(frames,)`` [s].
         positions: shape ``(frames, 3)`` [m].
-        **kwargs: see :func:`tangential_velocity`.
+        **options: see :func:`tangential_velocity`.
 
     Returns:
         Shape ``(frames,)`` [rad/s].
     """
-    v, cross = _speed_and_cross(time, positions, **kwargs)
+    v, cross = _speed_and_cross(time, positions, **options)
     with np.errstate(divide="ignore", invalid="ignore"):
         return cross / v**2
 
 
 def fit_power_law(
-    time: Any,
-    positions: Any,
-    *,
-    method: Method = "auto",
-    max_harmonic: int | None = None,
-    cycles: int | None = None,
+    time: Any, positions: Any, **options: Unpack[DerivativeOptions]
 ) -> PowerLawFit:
     """Fit ``omega = gain * kappa ** exponent`` (eq 1) by least squares in log-log.
 
@@ -236,9 +258,9 @@ def fit_power_law(
     Args:
         time: sample times, shape ``(frames,)`` [s].
         positions: wrist positions, shape ``(frames, 3)`` [m], any frame.
-        method: derivative method, see :func:`velocity_acceleration`.
-        max_harmonic: low-pass for spectral derivatives (None keeps all harmonics).
-        cycles: whole cycles in the recording (None estimates it).
+        **options: how the derivatives are taken: ``method``, ``max_harmonic`` (a
+            low-pass for spectral derivatives) and ``cycles`` of
+            :func:`velocity_acceleration`.
 
     Returns:
         ``(exponent, gain)``; gain in rad/s * m**exponent.
@@ -249,15 +271,9 @@ def fit_power_law(
         TrajectoryError, NonFiniteError, ShapeError: bad input.
 
     Example:
-        >>> import numpy as np
-        >>> t = np.linspace(0.0, 1.0, 200, endpoint=False)
-        >>> w = 2 * np.pi * t
-        >>> ellipse = np.stack([0.2 * np.cos(w), 0.1 * np.sin(w), 0 * w], axis=1)
-        >>> round(fit_power_law(t, ellipse).exponent, 9)
-        0.666666667
+        In the module docstring (an ellipse, exponent 2/3).
     """
-    v, cross = _speed_and_cross(time, positions, method=method, max_harmonic=max_harmonic,
-                                cycles=cycles)
+    v, cross = _speed_and_cross(time, positions, **options)
     ok, log_k = _defined_log_curvature(v, cross, "the path is (nearly) straight or stops; ")
     log_w = np.log(cross[ok] / v[ok] ** 2)
     design = np.stack([log_k, np.ones_like(log_k)], axis=1)
@@ -314,12 +330,7 @@ def fit_speed_curvature(
         DegenerateFitError: constant curvature (a circle) or too few defined samples.
 
     Example:
-        >>> import numpy as np
-        >>> t = np.linspace(0.0, 1.0, 200, endpoint=False)
-        >>> w = 2 * np.pi * t
-        >>> ellipse = np.stack([0.2 * np.cos(w), 0.1 * np.sin(w), 0 * w], axis=1)
-        >>> round(fit_speed_curvature(t, ellipse).beta, 9)
-        0.333333333
+        In the module docstring (an ellipse, beta 1/3).
     """
     from scipy.optimize import least_squares
 
