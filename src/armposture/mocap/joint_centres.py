@@ -26,7 +26,9 @@ declared lab axes otherwise.
 
 from __future__ import annotations
 
+from collections.abc import Iterable, Iterator
 from dataclasses import dataclass, field
+from typing import Any, ClassVar
 
 import numpy as np
 
@@ -52,30 +54,45 @@ __all__ = [
 ]
 
 
+def _marker_names(value: str | Iterable[Any]) -> Iterator[str]:
+    """The marker names in a field: a name, or a sequence of names or of sequences."""
+    if isinstance(value, str):
+        yield value
+    else:
+        for item in value:
+            yield from _marker_names(item)
+
+
+class _MarkerRule:
+    """Base of the rules: :meth:`markers` reads the fields named in ``_MARKER_FIELDS``."""
+
+    _MARKER_FIELDS: ClassVar[tuple[str, ...]]
+
+    def markers(self) -> tuple[str, ...]:
+        """Names of the markers this rule reads, in the order of its fields."""
+        return tuple(n for f in self._MARKER_FIELDS for n in _marker_names(getattr(self, f)))
+
+
 @dataclass(frozen=True)
-class Marker:
+class Marker(_MarkerRule):
     """The centre is one marker."""
 
     name: str
 
-    def markers(self) -> tuple[str, ...]:
-        """Names of the markers this rule reads."""
-        return (self.name,)
+    _MARKER_FIELDS = ("name",)
 
 
 @dataclass(frozen=True)
-class Midpoint:
+class Midpoint(_MarkerRule):
     """The centre is the mean of the markers ``names`` (NaN if one is missing)."""
 
     names: tuple[str, ...]
 
-    def markers(self) -> tuple[str, ...]:
-        """Names of the markers this rule reads."""
-        return tuple(self.names)
+    _MARKER_FIELDS = ("names",)
 
 
 @dataclass(frozen=True)
-class EpicondyleOffset:
+class EpicondyleOffset(_MarkerRule):
     """Elbow centre from a lateral epicondyle marker moved medially along the flexion axis.
 
     With no medial epicondyle marker, the elbow centre is taken ``half_width`` from
@@ -97,13 +114,11 @@ class EpicondyleOffset:
     lateral: str
     half_width: float = 0.035
 
-    def markers(self) -> tuple[str, ...]:
-        """Names of the markers this rule reads."""
-        return (self.lateral,)
+    _MARKER_FIELDS = ("lateral",)
 
 
 @dataclass(frozen=True)
-class AcromionOffset:
+class AcromionOffset(_MarkerRule):
     """Shoulder centre: ``acromion - fraction * |acromion - elbow| * up_thorax``.
 
     Attributes:
@@ -115,13 +130,11 @@ class AcromionOffset:
     acromion: str
     fraction: float = 0.17
 
-    def markers(self) -> tuple[str, ...]:
-        """Names of the markers this rule reads."""
-        return (self.acromion,)
+    _MARKER_FIELDS = ("acromion",)
 
 
 @dataclass(frozen=True)
-class FunctionalSphere:
+class FunctionalSphere(_MarkerRule):
     """Shoulder centre as the centre of rotation of humerus markers in a cluster frame.
 
     Attributes:
@@ -134,13 +147,11 @@ class FunctionalSphere:
     moving: tuple[str, ...]
     reference: tuple[str, str, str]
 
-    def markers(self) -> tuple[str, ...]:
-        """Names of the markers this rule reads."""
-        return tuple(self.moving) + tuple(self.reference)
+    _MARKER_FIELDS = ("moving", "reference")
 
 
 @dataclass(frozen=True)
-class ThoraxMarkers:
+class ThoraxMarkers(_MarkerRule):
     """Markers of the ISB thorax frame (see :func:`armposture.mocap.axes.thorax_rotation`)."""
 
     ij: str
@@ -148,13 +159,11 @@ class ThoraxMarkers:
     px: str
     t8: str
 
-    def markers(self) -> tuple[str, ...]:
-        """Names of the markers this rule reads."""
-        return (self.ij, self.c7, self.px, self.t8)
+    _MARKER_FIELDS = ("ij", "c7", "px", "t8")
 
 
 @dataclass(frozen=True)
-class StaticClusterTrunk:
+class StaticClusterTrunk(_MarkerRule):
     """Trunk orientation from clusters calibrated on a static trial.
 
     For recordings with no usable thorax markers: in the static trial the subject
@@ -173,9 +182,7 @@ class StaticClusterTrunk:
 
     clusters: tuple[tuple[str, str, str], ...]
 
-    def markers(self) -> tuple[str, ...]:
-        """Names of the markers this rule reads."""
-        return tuple(n for c in self.clusters for n in c)
+    _MARKER_FIELDS = ("clusters",)
 
 
 PointRule = Marker | Midpoint | EpicondyleOffset | AcromionOffset | FunctionalSphere
