@@ -4,11 +4,14 @@ Criterion II needs joint velocities and accelerations; from measured positions
 they are only as good as the filter. The wrist trajectory is smoothed here, once,
 with the method of ``criteria/criterion_two.toml``:
 
-* ``"savgol"``: Savitzky-Golay (scipy.signal.savgol_filter), a local least-squares
-  polynomial of order ``polyorder`` over ``window_s`` seconds (the odd number of
-  samples nearest ``window_s`` x rate) or ``window_length`` samples; positions,
-  velocities and accelerations are the polynomial's value and derivatives (mode
-  ``"interp"``: the end windows are fitted, not padded);
+* ``"savgol"``: Savitzky-Golay, a local least-squares polynomial of order
+  ``polyorder`` over ``window_s`` seconds (the odd number of samples nearest
+  ``window_s`` x rate) or ``window_length`` samples; positions, velocities and
+  accelerations are the polynomial's value and derivatives (the end windows are
+  fitted, not padded: ``scipy.signal.savgol_filter``'s mode ``"interp"``). The three
+  derivatives are computed together by :func:`savgol_derivatives`, which does
+  ``savgol_filter``'s arithmetic once per trajectory instead of three times (its
+  coefficients cached per window, order and step; one edge fit per end);
 * ``"butterworth"``: zero-phase low-pass (scipy.signal.butter, second-order
   sections, sosfiltfilt) at ``cutoff_hz``, then second-order central differences
   (numpy.gradient, one-sided at the ends);
@@ -22,6 +25,7 @@ steps may not differ by more than 1e-3 relative (else
 
 from __future__ import annotations
 
+from functools import lru_cache
 from typing import Any, NamedTuple
 
 import numpy as np
@@ -30,7 +34,7 @@ from .._validation import as_array, as_vectors
 from ..exceptions import NonFiniteError, ShapeError, TrajectoryError
 from .config import CriterionTwoConfig, load_criterion_two
 
-__all__ = ["SmoothedTrajectory", "check_time", "smooth_trajectory"]
+__all__ = ["SmoothedTrajectory", "check_time", "savgol_derivatives", "smooth_trajectory"]
 
 #: Largest relative spread of the time steps accepted as uniform sampling.
 UNIFORM_TOLERANCE = 1e-3
@@ -125,8 +129,6 @@ def smooth_trajectory(
         raise TrajectoryError(f"a trajectory needs at least 3 samples, got {p.shape[0]}.")
     dt = float(np.mean(np.diff(t)))
     if method == "savgol":
-        from scipy.signal import savgol_filter
-
         window = config.window_samples(1.0 / dt)  # window_s [s] at this rate, or samples
         if p.shape[0] < window:
             key = "filter.window_length" if config.window_s is None else "filter.window_s"
@@ -134,10 +136,7 @@ def smooth_trajectory(
                 f"the Savitzky-Golay window ({window} samples) is longer than the "
                 f"trajectory ({p.shape[0]} samples); shorten {key}."
             )
-        kw = dict(window_length=window, polyorder=config.polyorder, axis=0, mode="interp")
-        pos = savgol_filter(p, deriv=0, **kw)
-        vel = savgol_filter(p, deriv=1, delta=dt, **kw)
-        acc = savgol_filter(p, deriv=2, delta=dt, **kw)
+        pos, vel, acc = savgol_derivatives(p, window, config.polyorder, dt)
         return SmoothedTrajectory(t, pos, vel, acc)
     if method == "butterworth":
         from scipy.signal import butter, sosfiltfilt
@@ -161,3 +160,102 @@ def smooth_trajectory(
     vel = np.gradient(pos, t, axis=0, edge_order=2)
     acc = np.gradient(vel, t, axis=0, edge_order=2)
     return SmoothedTrajectory(t, pos, vel, acc)
+
+
+@lru_cache(maxsize=64)
+def _savgol_plan(window: int, polyorder: int, delta: float) -> tuple:
+    """The constant parts of :func:`savgol_derivatives` for one window, order and step.
+
+    Returns ``(coefficients, lhs, scale, rcond)``: the convolution coefficients of
+    derivatives 0, 1, 2 (``scipy.signal.savgol_coeffs``, derivative 0 with the step
+    1 as ``savgol_filter`` without ``delta``), and the scaled Vandermonde matrix of
+    the edge fit with its column scales and ``rcond`` (those of ``savgol_filter``'s
+    ``polyfit``). The arrays are read-only (shared by every call).
+    """
+    from scipy.signal import savgol_coeffs
+
+    coefficients = tuple(
+        savgol_coeffs(window, polyorder, deriv=d, delta=delta if d else 1.0) for d in range(3)
+    )
+    x = np.arange(0, window, dtype=np.float64)
+    powers = np.flip(np.arange(polyorder + 1, dtype=np.float64))
+    lhs = x[:, None] ** powers[None, :]
+    scale = np.sqrt(np.sum(lhs * lhs, axis=0))
+    lhs /= scale
+    for a in (*coefficients, lhs, scale):
+        a.flags.writeable = False
+    return coefficients, lhs, scale, window * np.finfo(np.float64).eps
+
+
+def savgol_derivatives(
+    x: np.ndarray, window: int, polyorder: int, delta: float
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Savitzky-Golay value, first and second derivative along axis 0 (mode ``"interp"``).
+
+    The results of ``scipy.signal.savgol_filter(x, window, polyorder, deriv=d,
+    delta=delta, axis=0, mode="interp")`` for ``d = 0, 1, 2`` (derivative 0 without
+    ``delta``), with its arithmetic: the interior is ``scipy.ndimage.convolve1d``
+    with the ``savgol_coeffs`` of each derivative; the first and last ``window // 2``
+    samples are the least-squares polynomial of the first and last window (fitted
+    once per end for the three derivatives, by the same scaled-Vandermonde
+    ``lstsq``), differentiated and evaluated by Horner's rule, divided by
+    ``delta ** d``.
+
+    Args:
+        x: samples, shape ``(frames, ...)``, float64, finite.
+        window: window length [samples], at most ``frames`` (odd for a centred fit).
+        polyorder: polynomial order, below ``window``.
+        delta: sample spacing [s] (the unit of the derivatives' time).
+
+    Returns:
+        ``(value, first derivative, second derivative)``, each the shape of ``x``
+        (units of ``x``, per ``delta``, per ``delta**2``).
+
+    Raises:
+        TrajectoryError: ``window`` longer than the signal, or ``polyorder`` not
+            below ``window``.
+    """
+    from scipy.linalg import lstsq
+    from scipy.ndimage import convolve1d
+
+    x = np.asarray(x, dtype=np.float64)
+    n = x.shape[0]
+    if not 0 <= polyorder < window:
+        raise TrajectoryError(
+            f"polyorder ({polyorder}) must be below the window length ({window}); "
+            "lower filter.polyorder or widen the window."
+        )
+    if window > n:
+        raise TrajectoryError(
+            f"the Savitzky-Golay window ({window} samples) is longer than the signal "
+            f"({n} samples); shorten the window."
+        )
+    coefficients, lhs, scale, rcond = _savgol_plan(int(window), int(polyorder), float(delta))
+    half = window // 2
+    flat = x.reshape(n, -1)
+    outs = [convolve1d(x, c, axis=0, mode="constant") for c in coefficients]
+    # the two end windows: one polynomial fit each, its derivatives for the three outputs
+    for start, lo, hi in ((0, 0, half), (n - window, n - half, n)):
+        fit = lstsq(lhs, flat[start:start + window], cond=rcond, check_finite=False)[0]
+        fit = (fit.T / scale).T
+        at = np.arange(lo - start, hi - start, dtype=np.float64).reshape(-1, 1)
+        for d, out in enumerate(outs):
+            poly = _polyder(fit, d)
+            values = np.zeros_like(at)
+            for j in range(poly.shape[0]):
+                values = values * at + poly[j, ...]
+            out.reshape(n, -1)[lo:hi] = values / (delta ** d if d else 1.0)
+    return outs[0], outs[1], outs[2]
+
+
+def _polyder(p: np.ndarray, m: int) -> np.ndarray:
+    """The ``m``-th derivative of polynomials in the columns of ``p`` (highest power first)."""
+    if m == 0:
+        return p
+    n = p.shape[0]
+    if n <= m:
+        return np.zeros_like(p[:1, ...])
+    dp = p[:-m, ...].copy()
+    for k in range(m):
+        dp *= np.arange(n - k - 1, m - k - 1, -1, dtype=p.dtype).reshape(-1, 1)
+    return dp
