@@ -86,6 +86,29 @@ class PowerLawFit(NamedTuple):
     gain: float
 
 
+def derivatives_from_spectrum(spectrum: np.ndarray, n: int, span: float) -> tuple[
+        np.ndarray, np.ndarray]:
+    """First and second time derivatives of periodic samples, from their spectrum.
+
+    Args:
+        spectrum: ``numpy.fft.rfft`` along axis -2 of ``n`` uniform samples covering
+            one period, shape ``(..., n // 2 + 1, d)``.
+        n: number of samples.
+        span: the period [s].
+
+    Returns:
+        ``(velocity, acceleration)``, each of shape ``(..., n, d)`` [unit/s, unit/s^2].
+    """
+    k = np.fft.rfftfreq(n, d=1.0 / n)[:, None]  # integer harmonics of the span
+    iw = 1j * (2.0 * np.pi / span) * k
+    first = iw * spectrum
+    if n % 2 == 0:
+        first[..., -1, :] = 0.0  # the Nyquist term of an odd derivative is not real
+    vel = np.fft.irfft(first, n=n, axis=-2)
+    acc = np.fft.irfft(iw * iw * spectrum, n=n, axis=-2)
+    return vel, acc
+
+
 def spectral_derivatives(closed: Closed, max_harmonic: int | None) -> tuple[
         np.ndarray, np.ndarray]:
     """First and second time derivatives of a closed, uniformly sampled trajectory."""
@@ -93,16 +116,10 @@ def spectral_derivatives(closed: Closed, max_harmonic: int | None) -> tuple[
         max_harmonic = as_int(max_harmonic, "max_harmonic", low=1)  # 0 would keep no motion
     n = closed.values.shape[0]
     spectrum = np.fft.rfft(closed.values, axis=0)
-    k = np.fft.rfftfreq(n, d=1.0 / n)  # integer harmonics of the span
     if max_harmonic is not None:
+        k = np.fft.rfftfreq(n, d=1.0 / n)
         spectrum[k > max_harmonic * closed.cycles] = 0.0
-    iw = 1j * (2.0 * np.pi / closed.span) * k[:, None]
-    first = iw * spectrum
-    if n % 2 == 0:
-        first[-1] = 0.0  # the Nyquist term of an odd derivative is not real
-    vel = np.fft.irfft(first, n=n, axis=0)
-    acc = np.fft.irfft(iw * iw * spectrum, n=n, axis=0)
-    return vel, acc
+    return derivatives_from_spectrum(spectrum, n, closed.span)
 
 
 def velocity_acceleration(

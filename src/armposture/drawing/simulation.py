@@ -31,6 +31,7 @@ import numpy as np
 
 from .._validation import as_float, as_int
 from ..exceptions import InputError
+from .kinematics import derivatives_from_spectrum
 from .plane import (
     DEGENERATE_NORMAL_RTOL,
     planarity_from_moments,
@@ -51,7 +52,18 @@ __all__ = [
     "simulate",
 ]
 
-#: The ranges used by default, in degrees: ``name -> (low, high)``.
+#: The four angles of the sinusoidal model, each with the ``(low, high)`` range [deg]
+#: of its mean (``theta0``, ...) and of its amplitude (``theta1``, ...): the table
+#: behind :data:`PAPER_RANGES_DEG`, with its reasons there.
+_PAPER_ANGLE_RANGES_DEG: dict[str, tuple[tuple[float, float], tuple[float, float]]] = {
+    "theta": ((10.0, 70.0), (10.0, 35.0)),
+    "eta": ((0.0, 60.0), (3.0, 25.0)),
+    "beta": ((45.0, 120.0), (10.0, 35.0)),
+    "alpha": ((-60.0, 0.0), (3.0, 25.0)),
+}
+
+#: The ranges used by default, in degrees: ``name -> (low, high)``, for the eight
+#: names ``theta0, theta1, eta0, eta1, beta0, beta1, alpha0, alpha1`` (mean, amplitude).
 #:
 #: The paper's table is lost; these encompass what its text and figures report and
 #: reproduce Fig 8 (mean |Psi| 16.1-17.2 deg out of phase, 46.5-48.9 deg in phase
@@ -76,23 +88,17 @@ __all__ = [
 #: :data:`EQUAL_AMPLITUDE_RANGES_DEG` keeps the former defaults (all amplitudes
 #: 3-30 deg: 20.8 and 46.7 deg at seed 0).
 PAPER_RANGES_DEG: Mapping[str, tuple[float, float]] = MappingProxyType({
-    "theta0": (10.0, 70.0),
-    "theta1": (10.0, 35.0),
-    "eta0": (0.0, 60.0),
-    "eta1": (3.0, 25.0),
-    "beta0": (45.0, 120.0),
-    "beta1": (10.0, 35.0),
-    "alpha0": (-60.0, 0.0),
-    "alpha1": (3.0, 25.0),
+    f"{angle}{i}": bounds
+    for angle, mean_and_amplitude in _PAPER_ANGLE_RANGES_DEG.items()
+    for i, bounds in enumerate(mean_and_amplitude)
 })
 
 #: The defaults of earlier releases: every amplitude 3-30 deg (equal ranges).
 EQUAL_AMPLITUDE_RANGES_DEG: Mapping[str, tuple[float, float]] = MappingProxyType({
-    **PAPER_RANGES_DEG, "theta1": (3.0, 30.0), "eta1": (3.0, 30.0), "beta1": (3.0, 30.0),
-    "alpha1": (3.0, 30.0),
+    **PAPER_RANGES_DEG, **{f"{angle}1": (3.0, 30.0) for angle in _PAPER_ANGLE_RANGES_DEG}
 })
 
-_NAMES = ("theta0", "theta1", "eta0", "eta1", "beta0", "beta1", "alpha0", "alpha1")
+_NAMES = tuple(PAPER_RANGES_DEG)
 
 
 @dataclass(frozen=True)
@@ -199,13 +205,7 @@ def _spectral(x: np.ndarray, period: float) -> tuple[np.ndarray, np.ndarray, np.
     """Velocity, acceleration (spectral) and complex fundamental of x (..., N, 3)."""
     n = x.shape[-2]
     spec = np.fft.rfft(x, axis=-2)
-    k = np.fft.rfftfreq(n, d=1.0 / n)[:, None]
-    iw = 1j * (2.0 * np.pi / period) * k
-    first = iw * spec
-    if n % 2 == 0:
-        first[..., -1, :] = 0.0
-    vel = np.fft.irfft(first, n=n, axis=-2)
-    acc = np.fft.irfft(iw * iw * spec, n=n, axis=-2)
+    vel, acc = derivatives_from_spectrum(spec, n, period)
     return vel, acc, (2.0 / n) * spec[..., 1, :]
 
 
