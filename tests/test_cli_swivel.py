@@ -122,7 +122,7 @@ def test_moved_rows_are_flagged_and_counted(tmp_path, arm, capsys):
     ends = arm.feasible_swivel(w[0]).intervals.reshape(-1)
     assert np.min(np.abs(ends - data[0, 1])) < 1e-8  # an end of the exact feasible set
     assert main(["swivel", str(src), "-o", str(out), "--on-infeasible", "raise"]) == 2
-    assert "row 1" in capsys.readouterr().err
+    assert "data row 1" in capsys.readouterr().err
 
 
 def test_unreachable_rows_raise_or_move_onto_the_shell(tmp_path, arm, capsys):

@@ -113,7 +113,7 @@ def test_fast_path_raises_where_the_stream_raises(arm, on_infeasible):
             fn(arm, t, w, 1.75, on_infeasible, "raise")
         errors.append((type(info.value), str(info.value)))
     assert errors[0] == errors[1]
-    assert errors[0][1].startswith("row ")
+    assert errors[0][1].startswith("data row ")
 
 
 def test_written_csv_reads_back_the_same_bits(tmp_path, arm):

@@ -402,5 +402,6 @@ def test_view_animation_outside_the_limits_names_the_frame(tmp_path, capsys):
                    "0,0,0,10,0,0,0\n0,0,0,150,0,0,0\n0,0,0,160,0,0,0\n")
     code, err, page = _view(["--csv", str(csv)], tmp_path, capsys)
     assert code == 0
-    assert "joint4 = 160.0 deg" in err and "frame 2; 2 of 3 frames outside" in err
+    # the frame as the CSV's 1-based data row (the third row below the header)
+    assert "joint4 = 160.0 deg" in err and "data row 3; 2 of 3 frames outside" in err
     assert "Measured (outside the joint limits)" in page

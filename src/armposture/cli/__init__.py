@@ -11,13 +11,14 @@ from __future__ import annotations
 
 import argparse
 import importlib
+import math
 import re
 import sys
 from collections.abc import Sequence
 
 from ..exceptions import ArmPostureError
 
-__all__ = ["main", "build_parser", "SUBCOMMANDS", "plain_text", "cli_message"]
+__all__ = ["main", "build_parser", "SUBCOMMANDS", "plain_text", "cli_message", "unit_hint"]
 
 #: Subcommand modules, in the order ``--help`` lists them.
 SUBCOMMANDS: tuple[str, ...] = (
@@ -69,45 +70,76 @@ def plain_text(text: str | None) -> str | None:
 
 
 _KWARG = re.compile(r"""\b([a-z_]+)\s*=\s*['"]([\w-]+)['"]""")
-_SAMPLE = re.compile(r"\b(?:sample|index|frame)\s*\(?(\d+),?\)?")
 
 
 def cli_message(exc: BaseException, parser: argparse.ArgumentParser | None = None) -> str:
     """The one-line error of the command line for a library error.
 
     * A Python keyword remedy (``on_infeasible='nearest'``) is given as the flag of the
-      subcommand that sets it (``--on-infeasible nearest``) when there is one.
+      subcommand that sets it (``--on-infeasible nearest``) when there is one; a
+      parameter-file key that a flag sets (``filter.window_s``) names that flag.
     * A 0-based sample index that the error carries (``exc.index``) and names in its
       text (``sample 43``, ``index (43,)``) becomes the 1-based data row of the input
       (``data row 44``: the spreadsheet row below the header).
     * An unreachable distance about 1000 times the arm's reach gets a unit hint.
     """
+    from ._common import flat_index, name_rows
+
     message = str(exc)
-    flags = set()
+    flags: set[str] = set()
+    keys: dict[str, str] = {}
     if parser is not None:
-        flags = {s for a in parser._actions for s in a.option_strings}
+        for action in parser._actions:
+            flags.update(action.option_strings)
+            key = getattr(action, "config_key", None)
+            if key and action.option_strings:
+                keys[key] = action.option_strings[-1]
 
     def flag(match: re.Match) -> str:
         option = "--" + match.group(1).replace("_", "-")
         return f"{option} {match.group(2)}" if option in flags else match.group(0)
 
     message = _KWARG.sub(flag, message)
-    index = getattr(exc, "index", None)
-    if isinstance(index, tuple) and len(index) == 1:
-        index = index[0]
-    if isinstance(index, int) and not isinstance(index, bool):
-        def row(match: re.Match) -> str:
-            n = int(match.group(1))
-            return f"data row {n + 1}" if n == index else match.group(0)
+    for key, option in keys.items():
+        message = re.sub(rf"(?<![\w.-]){re.escape(key)}\b",
+                         f"{option} (the key {key} of the package's parameter file)", message)
+    index = flat_index(exc)
+    if index is not None:
+        message = name_rows(message, index)
+    return message + unit_hint(exc)
 
-        message = _SAMPLE.sub(row, message)
-    value, upper = getattr(exc, "value", None), getattr(exc, "upper", None)
-    if isinstance(value, int | float) and isinstance(upper, int | float) and upper > 0 \
-            and value > 100 * upper:
-        message += (f" Hint: that is about {value / upper:.0f} times the arm's reach; are the "
-                    "positions in millimetres? The command line reads metres: divide them "
-                    "by 1000.")
-    return message
+
+def unit_hint(exc: BaseException) -> str:
+    """A hint at the likely unit mistake behind an error ("" when none is likely).
+
+    * An unreachable distance (:class:`UnreachableError` ``value``, ``upper``) that is
+      within reach once divided by 1000 or 100: millimetres or centimetres given where
+      metres are read; any distance over 100 times the reach: millimetres.
+    * A joint angle (:class:`JointLimitError` ``value``) beyond one turn: degrees given
+      where radians are read.
+    """
+    from ..exceptions import JointLimitError, UnreachableError
+
+    value = getattr(exc, "value", None)
+    if not isinstance(value, int | float) or isinstance(value, bool):
+        return ""
+    if isinstance(exc, UnreachableError):
+        lower, upper = getattr(exc, "lower", None) or 0.0, getattr(exc, "upper", None)
+        if not isinstance(upper, int | float) or upper <= 0 or value <= 10 * upper:
+            return ""
+        fits = [(factor, unit) for factor, unit in ((1000, "millimetres"), (100, "centimetres"))
+                if lower <= value / factor <= upper]
+        if not fits and value <= 100 * upper:
+            return ""
+        factor, unit = fits[0] if fits else (1000, "millimetres")
+        return (f" Hint: that is about {value / upper:.0f} times the arm's reach; are the "
+                f"positions in {unit}? The command line reads metres: divide them by "
+                f"{factor}.")
+    if isinstance(exc, JointLimitError) and abs(value) > 2 * math.pi:
+        return (f" Hint: {value:.4g} rad is {abs(value) / (2 * math.pi):.1f} turns; are the "
+                "angles in degrees where radians are read? Columns q1..q7 are read in "
+                "radians; name them q1_deg..q7_deg for degrees.")
+    return ""
 
 
 def main(argv: Sequence[str] | None = None) -> int:

@@ -12,7 +12,7 @@ from __future__ import annotations
 import argparse
 import sys
 
-from ._common import seed
+from ._common import add_study_options, add_subcommand
 
 DESCRIPTION = """\
 The drawing study of Soechting and Terzuolo (1986): random sinusoidal arm-angle
@@ -20,28 +20,26 @@ motions (24^3 phase combinations x 100 draws; a 30-deg grid x 20 draws with
 --quick) and the orientation of their planes (Figs 8-11), then the inverse: the
 EXO-UL7 joint trajectories that draw requested planes (azimuth, elevation, slant).
 
-Output (DIR): CSV tables (angles in deg, positions in m, base frame: origin at the
-shoulder, x right, y forward, z up), a JSON summary and PNG figures. Prints the
-main numbers next to the paper's."""
+Output (DIR, a folder): CSV tables (angles in deg, positions in m, base frame:
+origin at the shoulder, x right, y forward, z up), a JSON summary
+(drawing_metrics.json) and PNG figures. Prints the main numbers next to the
+paper's and the files written, then a one-line summary on standard error."""
 
 EXAMPLES = """\
-examples:
-  armposture drawing -o out/drawing --quick       # a few seconds
-  armposture drawing -o out/drawing --side left --seed 3"""
+armposture drawing -o out/drawing --quick       # a few seconds
+armposture drawing -o out/drawing --side left --seed 3"""
 
 
 def add_parser(subparsers: argparse._SubParsersAction) -> None:
     """Register the ``drawing`` subcommand."""
-    p = subparsers.add_parser(
-        "drawing",
+    p = add_subcommand(
+        subparsers, "drawing",
         help="drawing movements: simulation of Figs 8-11 and the inverse to EXO-UL7 joints",
-        description=DESCRIPTION,
-        epilog=EXAMPLES,
-        formatter_class=argparse.RawDescriptionHelpFormatter,
-    )
-    p.add_argument("-o", "--out", required=True, metavar="DIR", help="output folder")
-    p.add_argument("--quick", action="store_true", help="small version (a few seconds)")
-    p.add_argument("--seed", type=seed, default=0, help="seed of the random draws (default 0)")
+        description=DESCRIPTION, examples=EXAMPLES)
+    add_study_options(p, out_help="output folder of the tables and figures",
+                      quick_help="small version: a 30-deg phase grid x 20 draws (a few "
+                                 "seconds)",
+                      seed_help="seed of the random draws (default 0)")
     p.add_argument("--side", choices=("right", "left"), default="right",
                    help="drawing arm for the inverse (default right)")
     p.set_defaults(func=run)
@@ -52,7 +50,7 @@ def run(args: argparse.Namespace) -> int:
     from pathlib import Path
 
     from ..studies.drawing import PAPER_FIG8_DEG, run_inverse_study, run_study
-    from ._common import final_path, output_folder
+    from ._common import final_path, output_folder, summary
 
     out = Path(args.out)
 
@@ -83,6 +81,10 @@ def run(args: argparse.Namespace) -> int:
           f"{int(im['inverse_requests'])} requests with postures outside the joint limits")
     for path, _ in sr.figures + inv.figures:
         print(f"wrote {final_path(path, build, out)}")
-    for path in list(sr.tables.values()) + list(inv.tables.values()):
+    tables = list(sr.tables.values()) + list(inv.tables.values())
+    for path in tables:
         print(f"wrote {final_path(path, build, out)}")
+    summary("drawing", f"{len(tables)} tables and {len(sr.figures) + len(inv.figures)} figures "
+                       f"written to {out} ({args.side} arm, seed {args.seed}"
+                       f"{', quick' if args.quick else ''})")
     return 0

@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import argparse
 
-from ._common import seed
+from ._common import add_study_options, add_subcommand
 
 DESCRIPTION = """\
 Posture statistics of paper 004 (posture consistency, systematic error, p_TJ,
@@ -31,44 +31,49 @@ With --recording FILE: analyses marker recordings instead. Input formats: C3D, T
 base frame (origin at the shoulder, x right, y forward, z up) by the marker preset
 (--markers).
 
-Output (DIR): CSV tables (per target and trial, angles in deg), a JSON summary and
-PNG figures in the form of paper 004 Figs 9-17."""
+With --recording - the recording is read from standard input (DIR/stdin/).
+
+Output (DIR, a folder): simulated, CSV tables (per target and trial, angles in deg),
+a JSON summary and PNG figures in the form of paper 004 Figs 9-17; recordings,
+DIR/<file name>/frames.csv (per frame: time [s], elbow and wrist [m, base frame],
+measured and estimated swivel angles [deg]), summary.json (errors, segment
+lengths, consistency) and swivel.png.
+Prints the statistics, then a one-line summary on standard error."""
 
 EXAMPLES = """\
-examples:
-  armposture reaching -o out/reaching --quick          # simulated, about a minute
-  armposture reaching -o out/reaching                  # 5 subjects x 280 trials (~10 min)
-  armposture reaching -o out/box --recording markers_analogs.c3d --markers pyomeca_box_lifting"""
+armposture reaching -o out/reaching --quick          # simulated, about a minute
+armposture reaching -o out/reaching                  # 5 subjects x 280 trials (~10 min)
+armposture reaching -o out/box --recording markers_analogs.c3d --markers pyomeca_box_lifting
+armposture reaching -o out/box --recording - --markers pyomeca_box_lifting < trial.c3d"""
 
 
 def add_parser(subparsers: argparse._SubParsersAction) -> None:
     """Register the ``reaching`` subcommand."""
-    p = subparsers.add_parser(
-        "reaching",
+    p = add_subcommand(
+        subparsers, "reaching",
         help="posture statistics of the reaching protocol (simulated) or of recordings",
-        description=DESCRIPTION,
-        epilog=EXAMPLES,
-        formatter_class=argparse.RawDescriptionHelpFormatter,
-    )
-    p.add_argument("-o", "--out", required=True, metavar="DIR",
-                   help="output folder (created; a previous armposture output is replaced)")
-    p.add_argument("--quick", action="store_true",
-                   help="small version (2 subjects, 1 repeat; recordings: first 200 frames)")
-    p.add_argument("--seed", type=seed, default=0, help="seed of the simulation (default 0)")
+        description=DESCRIPTION, examples=EXAMPLES)
+    add_study_options(p, out_help="output folder of the tables and figures",
+                      quick_help="small version (2 subjects, 1 repeat; recordings: the first "
+                                 "200 frames)",
+                      seed_help="seed of the simulated subjects (default 0)")
     p.add_argument("--recording", nargs="+", metavar="FILE", default=None,
-                   help="marker recordings to analyse instead of the simulation")
-    p.add_argument("--markers", default=None,
-                   help="marker map preset for the recordings (default: guessed from the "
-                        "marker names)")
+                   help="marker recordings (C3D, TRC or CSV) to analyse instead of the "
+                        "simulation; '-' reads one from standard input")
+    p.add_argument("--markers", default=None, metavar="PRESET",
+                   help="marker map preset for the recordings, e.g. pyomeca_box_lifting, "
+                        "kineticstoolkit_wheelchair (default: guessed from the marker "
+                        "names; an unknown name lists the presets)")
     p.add_argument("--static", default=None, metavar="FILE",
-                   help="static trial for trunk calibration (wheelchair marker set)")
+                   help="static trial for trunk calibration (wheelchair marker set; "
+                        "'-': standard input, if --recording does not read it)")
     p.add_argument("--no-criterion-two", action="store_true",
                    help="skip Criterion II (slow: about a millisecond per sample)")
     p.add_argument("--subject", choices=("soechting_flanders", "criterion_one"),
                    default="soechting_flanders",
                    help="simulated subject: the independent Soechting-Flanders model "
                         "(default) or the Criterion I-based one")
-    p.add_argument("--rate", type=float, default=None,
+    p.add_argument("--rate", type=float, default=None, metavar="HZ",
                    help="sampling rate of the simulation [Hz] (default 200, quick 25)")
     p.set_defaults(func=run)
 
@@ -77,24 +82,11 @@ def run(args: argparse.Namespace) -> int:
     """Run the study and print where the outputs are."""
     from pathlib import Path
 
-    from ._common import output_folder
+    from ._common import output_folder, summary
 
     out = Path(args.out)
     if args.recording:
-        from ..studies.mocap import analyse_recording_file
-
-        with output_folder(args, out) as build:
-            texts = []
-            for path in args.recording:
-                result = analyse_recording_file(
-                    path, build / Path(path).stem, preset=args.markers, quick=args.quick,
-                    criterion_two=not args.no_criterion_two, static=args.static,
-                )
-                texts.append(result.text())
-        for text in texts:
-            print(text)
-        print(f"armposture reaching: outputs in {out}")
-        return 0
+        return _run_recordings(args, out)
     from ..studies.reaching import run_study, summary_dict
 
     with output_folder(args, out) as build:
@@ -113,5 +105,51 @@ def run(args: argparse.Namespace) -> int:
                   f"max {', '.join(f'{v:.2f}' for v in mx.values())} deg")
     for note in analysis.notes:
         print(f"  note: {note}")
-    print(f"armposture reaching: {len(tables)} tables and {len(figures)} figures in {out}")
+    summary("reaching", f"SIMULATED protocol ({args.subject} subjects, seed {args.seed}"
+                        f"{', quick' if args.quick else ''}): {len(tables)} tables and "
+                        f"{len(figures)} figures written to {out}")
+    return 0
+
+
+def _run_recordings(args: argparse.Namespace, out) -> int:
+    """Analyse each recording (``-``: standard input) into ``out/<name>/``."""
+    import contextlib
+    from pathlib import Path
+
+    from ..exceptions import InputError
+    from ._common import output_folder, stdin_to_file, summary
+
+    if [*args.recording, args.static].count("-") > 1:
+        raise InputError("standard input ('-') can be read once: give at most one of "
+                         "--recording and --static as '-', the others as files.")
+    if args.markers is not None:
+        from ..mocap import PRESETS
+
+        if args.markers not in PRESETS:
+            raise InputError(f"--markers {args.markers}: no such marker preset; give one of "
+                             f"{', '.join(PRESETS)} (or leave it out to guess it from the "
+                             "marker names).", argument="markers")
+    names = [("stdin" if path == "-" else Path(path).stem) for path in args.recording]
+    if len(set(names)) < len(names):
+        raise InputError("two --recording files have the same name; each writes the folder "
+                         "named after its file: rename one.", argument="recording")
+    with contextlib.ExitStack() as stack:
+        static = (stack.enter_context(stdin_to_file(args.static))
+                  if args.static is not None else None)
+        from ..studies.mocap import analyse_recording_file
+
+        with output_folder(args, out) as build:
+            texts = []
+            for path, name in zip(args.recording, names, strict=True):
+                with stdin_to_file(path) as readable:
+                    result = analyse_recording_file(
+                        readable, build / name, preset=args.markers, quick=args.quick,
+                        criterion_two=not args.no_criterion_two, static=static,
+                    )
+                texts.append(result.text())
+    for text in texts:
+        print(text)
+    summary("reaching", f"{len(texts)} recording(s) analysed"
+                        f"{' (first 200 frames, quick)' if args.quick else ''}; outputs in "
+                        + ", ".join(str(out / name) for name in names))
     return 0

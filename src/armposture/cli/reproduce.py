@@ -5,34 +5,37 @@ from __future__ import annotations
 import argparse
 import sys
 
+from ._common import add_subcommand, folder
+
+DESCRIPTION = """\
+Run the reaching, criteria, drawing, wrist and humans studies and write one report:
+DIR/index.html (a summary of what is reproduced, every figure, our numbers next to
+the papers' with their differences, 3D views) and DIR/metrics.json (every number).
+The real recordings are read from $ARMPOSTURE_DATA or ../shared/data when present;
+everything else is simulated and labelled so. A report appears only when complete;
+an interrupted run leaves the previous one.
+
+Prints the status of each study and the report's path, then a one-line summary on
+standard error. Exit code 1 when a study failed (the report still says why)."""
+
+EXAMPLES = """\
+armposture reproduce --quick -o report  # every study small (a few minutes on 2 cores)
+armposture reproduce -o report          # default size
+armposture reproduce --only drawing,wrist -o report"""
+
 
 def add_parser(subparsers: argparse._SubParsersAction) -> None:
     """Register the ``reproduce`` subcommand."""
-    p = subparsers.add_parser(
-        "reproduce",
-        help="run every study and write DIR/index.html and DIR/metrics.json",
-        description=(
-            "Run the reaching, criteria, drawing and wrist studies and write one report:\n"
-            "DIR/index.html (a summary of what is reproduced, every figure, our numbers\n"
-            "next to the papers' with their differences, 3D views) and DIR/metrics.json\n"
-            "(every number). The real recordings are read from $ARMPOSTURE_DATA or\n"
-            "../shared/data when present; everything else is simulated and labelled so.\n"
-            "A report appears only when complete; an interrupted run leaves the previous one."
-        ),
-        epilog=(
-            "examples:\n"
-            "  armposture reproduce --quick -o report  # every study small (1-2 min, 2 cores)\n"
-            "  armposture reproduce -o report          # default size (reaching alone ~10 min)\n"
-            "  armposture reproduce --only drawing,wrist -o report"
-        ),
-        formatter_class=argparse.RawDescriptionHelpFormatter,
-    )
-    p.add_argument("-o", "--out", default="report", metavar="DIR",
-                   help="report folder (default: ./report)")
+    p = add_subcommand(subparsers, "reproduce",
+                       help="run every study and write DIR/index.html and DIR/metrics.json",
+                       description=DESCRIPTION, examples=EXAMPLES)
+    p.add_argument("-o", "--out", default="report", metavar="DIR", type=folder,
+                   help="report folder (default: ./report; a folder, so not '-')")
     p.add_argument("--quick", action="store_true",
-                   help="run every study small (well under a minute)")
+                   help="run every study small (numbers marked noisy where they are)")
     p.add_argument("--only", default=None, metavar="KEYS",
-                   help="comma-separated studies to run (reaching,criteria,drawing,wrist)")
+                   help="comma-separated studies to run: reaching, criteria, drawing, wrist, "
+                        "humans (default: all)")
     p.add_argument("--no-progress", action="store_true", help="no progress bars")
     p.add_argument("--no-scenes", action="store_true", help="skip the 3D scene export")
     p.set_defaults(func=run)
@@ -41,8 +44,18 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
 def run(args: argparse.Namespace) -> int:
     """Write the report; exit code 1 when a study failed (the report is still written)."""
     from ..report.reproduce import reproduce
+    from ._common import summary
 
     only = [k.strip() for k in args.only.split(",") if k.strip()] if args.only else None
+    if only:
+        from ..exceptions import InputError
+        from ..report.reproduce import STUDIES
+
+        unknown = [k for k in only if k not in STUDIES]
+        if unknown:
+            raise InputError(f"--only {args.only}: no study named {', '.join(unknown)}; give "
+                             f"a comma-separated list of {', '.join(STUDIES)}.",
+                             argument="only")
     command = getattr(args, "command_line", "") or (
         "armposture reproduce -o " + str(args.out) + (" --quick" if args.quick else ""))
     report = reproduce(args.out, quick=args.quick, only=only,
@@ -59,7 +72,14 @@ def run(args: argparse.Namespace) -> int:
         for line in report.warnings:
             print(f"  {line}", file=sys.stderr)
     print(f"report: {report.index} ({report.seconds:.1f} s)")
+    counts: dict[str, int] = {}
+    for o in report.outcomes:
+        counts[o.status] = counts.get(o.status, 0) + 1
+    states = ", ".join(f"{n} {status}" for status, n in counts.items())
     if not report.ok:
-        print("armposture reproduce: some studies failed (see the report)", file=sys.stderr)
+        print(f"armposture reproduce: some studies failed ({states}); the report says why: "
+              f"{report.index}", file=sys.stderr)
         return 1
+    summary("reproduce", f"report written to {report.index} ({states}; "
+                         f"{report.seconds:.0f} s{', quick' if args.quick else ''})")
     return 0

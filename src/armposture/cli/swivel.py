@@ -1,27 +1,7 @@
 """``armposture swivel``: swivel and joint angles of a wrist trajectory by a criterion.
 
-Examples::
-
-    armposture swivel reach.csv --criterion one -o reach_swivel.csv
-    armposture swivel reach.csv --criterion two --side left --mass 60 --height 1.62 -o out.csv
-
-Input: a CSV file with a header and the columns ``time,wrist_x,wrist_y,wrist_z``
-(seconds; metres, in the arm's EXO-UL7 base frame: x right, y forward, z up,
-origin at the shoulder centre). Optional ``shoulder_x,shoulder_y,shoulder_z``:
-then the wrist relative to that shoulder is used (laboratory coordinates with the
-base-frame orientation). Optional ``elbow_x,elbow_y,elbow_z`` (with the shoulder
-columns): the measured swivel angle of the first row is the initial swivel angle
-of Criterion II, and ``--fit-weight`` fits the combined weight to the measured
-swivel angles.
-
-Output: one row per input row, ``time,swivel_rad,q1,...,q7,moved,wrist_moved,singular``
-[s, rad, 0/1], written atomically: every posture is inside the joint limits;
-``moved`` marks rows whose swivel angle was moved to the exact nearest feasible one
-(the default ``--on-infeasible nearest``), ``wrist_moved`` rows whose wrist was out of
-reach (``--on-unreachable nearest``), ``singular`` rows where Criterion I or the swivel
-angle is undefined (the angle is held from the previous row). Counts go to stderr.
-Parameters (target proportions, elbow choice, filter, search grid,
-weight) come from ``criteria/*.toml``.
+The help text (:data:`DESCRIPTION`) gives the input and output columns; rows are
+named in errors by their 1-based data row.
 """
 
 from __future__ import annotations
@@ -30,19 +10,55 @@ import argparse
 import sys
 from typing import TYPE_CHECKING, Any
 
+from ._common import add_arm_options, add_subcommand, at_data_row
+
 if TYPE_CHECKING:
     from ..criteria import StreamSample, SwivelStream
     from ..kinematics import Arm
 
 
+DESCRIPTION = """\
+The swivel angle and the seven joint angles of the EXO-UL7 arm along a wrist
+trajectory, by Criterion I (manipulability toward the mouth, eq 99), Criterion II
+(minimum joint work per step, eqs 100-103) or their weighted combination.
+
+Input (INPUT.csv, or - for standard input): a CSV file with a header and the
+columns time,wrist_x,wrist_y,wrist_z [s, m], in the arm's base frame (origin at the
+shoulder centre, x right, y forward, z up, in metres), time strictly increasing
+(uniform for Criterion II). Optional shoulder_x,shoulder_y,shoulder_z: the wrist is
+then taken relative to that shoulder (laboratory coordinates with the base frame's
+orientation). Optional elbow_x,elbow_y,elbow_z (with the shoulder columns): the
+measured swivel angle of the first row starts Criterion II, and --fit-weight fits
+the combined weight to the measured swivel angles. Rows are numbered in messages
+as a spreadsheet shows them: data row 1 is the first row below the header.
+
+Output (OUTPUT.csv, or - for standard output): one row per input row, the columns
+  time          [s], as read
+  swivel_rad    the swivel angle [rad]
+  q1 ... q7     the joint angles [rad], every posture inside the joint limits
+  moved         1 where the swivel angle was moved to the exact nearest feasible
+                one (--on-infeasible nearest, the default), else 0
+  wrist_moved   1 where the wrist was out of reach and moved onto the reachable
+                shell (--on-unreachable nearest), else 0
+  singular      1 where Criterion I or the swivel angle is undefined (the angle is
+                held from the previous row), else 0
+written atomically; the counts and a one-line summary go to standard error.
+Parameters (mouth target, elbow choice, filter, search grid, weight) are those of
+the package's criteria/*.toml files."""
+
+EXAMPLES = """\
+armposture swivel reach.csv -o reach_swivel.csv                  # Criterion I
+armposture swivel reach.csv --criterion two --side left --mass 60 --height 1.62 -o out.csv
+armposture swivel reach.csv --criterion combined --fit-weight -o out.csv
+cat reach.csv | armposture swivel - -o - > reach_swivel.csv"""
+
+
 def add_parser(subparsers: argparse._SubParsersAction) -> None:
     """Register the ``swivel`` subcommand."""
-    p = subparsers.add_parser(
-        "swivel",
+    p = add_subcommand(
+        subparsers, "swivel",
         help="swivel and joint angles of a wrist trajectory (Criterion I, II or combined)",
-        description=__doc__.split("Examples::")[0].strip(),
-        formatter_class=argparse.RawDescriptionHelpFormatter,
-    )
+        description=DESCRIPTION, examples=EXAMPLES)
     p.add_argument("input", metavar="INPUT.csv",
                    help="time,wrist_x,wrist_y,wrist_z [s, m] ('-': standard input)")
     p.add_argument("--criterion", choices=("one", "two", "combined"), default="one",
@@ -50,17 +66,22 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
                         "work per step (eqs 100-103); combined: weighted (default one)")
     p.add_argument("-o", "--output", required=True, metavar="OUTPUT.csv",
                    help="output CSV ('-': standard output)")
-    p.add_argument("--side", choices=("right", "left"), default="right", help="arm (right)")
-    p.add_argument("--mass", type=float, default=75.0, help="body mass [kg] (75)")
-    p.add_argument("--height", type=float, default=1.75, help="body height [m] (1.75)")
-    p.add_argument("--initial-swivel-deg", type=float, default=None,
+    add_arm_options(p, height_help="body height [m]: segment lengths and the mouth target "
+                                   "(1.75)")
+    p.add_argument("--initial-swivel-deg", type=float, default=None, metavar="DEG",
                    help="Criterion II swivel angle at the first row [deg] (default: the "
                         "measured one with elbow columns, else Criterion I's)")
-    p.add_argument("--weight", type=float, default=None,
-                   help="weight of Criterion I in the combined estimate (criteria/combined.toml)")
+    p.add_argument("--weight", type=float, default=None, metavar="W",
+                   help="combined: weight of Criterion I, in [0, 1] (default: "
+                        "criteria/combined.toml)")
     p.add_argument("--fit-weight", action="store_true",
                    help="combined: fit the weight to the measured swivel (needs elbow and "
-                        "shoulder columns) and print it")
+                        "shoulder columns) and print it on standard error")
+    window = p.add_argument(
+        "--window-s", type=float, default=None, metavar="SECONDS",
+        help="Criterion II: the Savitzky-Golay smoothing window of the wrist [s] "
+             "(default: criteria/criterion_two.toml, 0.11 s)")
+    window.config_key = "filter.window_s"  # type: ignore[attr-defined]
     p.add_argument("--on-infeasible", choices=("nearest", "raise"), default="nearest",
                    help="a swivel angle with no posture inside the joint limits: the exact "
                         "nearest feasible angle (column 'moved', counted on stderr), or an "
@@ -190,12 +211,12 @@ def _postures(arm: Arm, wrist, swivel, on_infeasible: str):
         try:
             got = arm.nearest_feasible(w, float(phi), previous)
         except JointLimitError as exc:
-            raise JointLimitError(f"row {i + 1}: {exc}", index=i, argument="wrist") from None
+            raise at_data_row(exc, i + 1) from None
         if got.moved and on_infeasible == "raise":
             raise JointLimitError(
-                f"row {i + 1}: swivel angle {float(phi):.6g} rad has no posture inside the joint "
-                "limits (--on-infeasible nearest moves it to the nearest feasible angle).",
-                index=i, argument="wrist")
+                f"data row {i + 1}: swivel angle {float(phi):.6g} rad has no posture inside "
+                "the joint limits (--on-infeasible nearest moves it to the nearest feasible "
+                "angle).", index=i, argument="wrist")
         q[i], used[i], moved[i] = got.q, got.swivel, got.moved
         previous = q[i]
     return q, used, moved
@@ -222,15 +243,13 @@ def _stream_one(arm: Arm, t, wrist, height: float, on_infeasible: str, on_unreac
 
 
 def _update_row(stream: SwivelStream, t, wrist, i: int) -> StreamSample:
-    """``stream.update`` on row ``i``; an error names the row (1-based) and carries index i."""
+    """``stream.update`` on row ``i``; an error names data row ``i + 1`` and carries index i."""
     from ..exceptions import ArmPostureError
 
     try:
         return stream.update(t[i], wrist[i])
     except ArmPostureError as exc:
-        data = exc.data() if hasattr(exc, "data") else {}
-        data.update(index=i)
-        raise type(exc)(f"row {i + 1}: {exc}", **data) from None
+        raise at_data_row(exc, i + 1) from None
 
 
 def _native_one(arm: Arm, height: float):
@@ -397,11 +416,14 @@ def run(args: argparse.Namespace) -> int:
         fit_weight,
         load_combined,
         load_criterion_one,
+        load_criterion_two,
     )
     from ..criteria.filtering import check_time
-    from ..exceptions import ConfigError, InputError
+    from ..exceptions import ArmPostureError, ConfigError, InputError
+    from ._common import flat_index, summary
     data = _read(args.input)
-    t = check_time(data["time"])
+    t = _check_rows_time(data["time"])
+    t = check_time(t)
     arm = load_exo_ul7(args.side, body_mass=args.mass, height=args.height)
     cfg = load_criterion_one()
     if not np.allclose(cfg.reference, arm.reference):
@@ -439,14 +461,35 @@ def run(args: argparse.Namespace) -> int:
         elif measured is not None:
             phi0 = float(measured[0])
         else:
-            phi0 = float(criterion_one(arm.shoulder, wrist[0], target, arm.reference,
-                                       **lengths))
-        res = criterion_two(arm, t, wrist, phi0, on_infeasible=args.on_infeasible)
+            try:
+                phi0 = float(criterion_one(arm.shoulder, wrist[0], target, arm.reference,
+                                           **lengths))
+            except ArmPostureError as exc:
+                raise at_data_row(exc, 1) from None
+        config = load_criterion_two()
+        if args.window_s is not None:
+            import dataclasses
+
+            config = dataclasses.replace(config, window_s=args.window_s, window_length=None)
+        try:
+            res = criterion_two(arm, t, wrist, phi0, config=config,
+                                on_infeasible=args.on_infeasible)
+        except ArmPostureError as exc:
+            index = flat_index(exc)
+            if index is None:
+                raise
+            raise at_data_row(exc, index + 1) from None
         moved = np.asarray(res.moved, dtype=bool)
         q, used = res.q, res.swivel
         if args.criterion == "combined":
             # Criterion I on the same (smoothed) wrist positions as Criterion II
-            one = criterion_one(arm.shoulder, res.wrist, target, arm.reference, **lengths)
+            try:
+                one = criterion_one(arm.shoulder, res.wrist, target, arm.reference, **lengths)
+            except ArmPostureError as exc:
+                index = flat_index(exc)
+                if index is None:
+                    raise
+                raise at_data_row(exc, index + 1) from None
             weight = args.weight if args.weight is not None else load_combined().weight
             if args.fit_weight:
                 if measured is None:
@@ -472,10 +515,32 @@ def run(args: argparse.Namespace) -> int:
     _write(args.output, t, used, q, moved, wrist_moved, singular)
     # One line on success (to stderr, so that '-o -' keeps standard output for the CSV).
     where = "standard output" if args.output == "-" else args.output
-    print(f"armposture swivel: {n} row(s), criterion {args.criterion}, {args.side} arm, "
-          f"written to {where} ({int(moved.sum())} moved, {int(wrist_moved.sum())} wrist "
-          f"moved, {int(singular.sum())} singular)", file=sys.stderr)
+    summary("swivel", f"{n} row(s), criterion {args.criterion}, {args.side} arm, written to "
+                      f"{where} ({int(moved.sum())} moved, {int(wrist_moved.sum())} wrist "
+                      f"moved, {int(singular.sum())} singular)")
     return 0
+
+
+def _check_rows_time(time):
+    """The time column, strictly increasing; an error names the 1-based data rows.
+
+    Raises:
+        TrajectoryError: a time stamp not after the one of the previous row.
+    """
+    import numpy as np
+
+    from ..exceptions import TrajectoryError
+
+    t = np.asarray(time, dtype=float)
+    if len(t) >= 2:
+        step = np.diff(t)
+        if np.any(step <= 0):
+            k = int(np.flatnonzero(step <= 0)[0]) + 1  # 0-based sample of the later row
+            raise TrajectoryError(
+                f"data row {k + 1}: time {float(t[k]):g} s does not follow data row {k}'s "
+                f"{float(t[k - 1]):g} s; the time column must increase strictly (sort the "
+                "rows by time, or drop the repeated ones).", index=k, argument="time")
+    return t
 
 
 def _onto_shell(arm: Arm, wrist):

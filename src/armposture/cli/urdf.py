@@ -16,47 +16,39 @@ from __future__ import annotations
 import argparse
 import sys
 
+from ._common import add_arm_options, add_subcommand
+
+DESCRIPTION = """\
+Write the URDF of one EXO-UL7 arm (kinematics of paper 004, 7 joints). Segment
+lengths come from the height (de Leva 1996) unless --upper-arm and --forearm are
+given; masses and inertias from the body mass. Base frame: origin at the shoulder
+centre, x right, y forward, z up [m]; the fixed frames shoulder, elbow, wrist and
+hand name the joint centres for armposture.load_arm.
+
+Output: one URDF (XML) file, or standard output with -o -; a one-line summary on
+standard error."""
+
+EXAMPLES = """\
+armposture urdf --side right --mass 75 --height 1.75 -o exo_ul7_right.urdf
+armposture urdf --side left --upper-arm 0.30 --forearm 0.26 -o -   # to standard output"""
+
 
 def add_parser(subparsers: argparse._SubParsersAction) -> None:
     """Register the ``urdf`` subcommand."""
-    p = subparsers.add_parser(
-        "urdf",
+    p = add_subcommand(
+        subparsers, "urdf",
         help="write the URDF of the EXO-UL7 arm (kinematics of paper 004, de Leva inertias)",
-        description=(
-            "Write the URDF of one EXO-UL7 arm (kinematics of paper 004, 7 joints).\n"
-            "Segment lengths come from the height (de Leva 1996) unless --upper-arm and\n"
-            "--forearm are given; masses and inertias from the body mass. Base frame: x\n"
-            "right, y forward, z up [m]; fixed frames shoulder, elbow, wrist and hand\n"
-            "name the joint centres for armposture.load_arm."
-        ),
-        epilog=(
-            "examples:\n"
-            "  armposture urdf --side right --mass 75 --height 1.75 -o exo_ul7_right.urdf\n"
-            "  armposture urdf --side left --upper-arm 0.30 --forearm 0.26 -o -   # stdout"
-        ),
-        formatter_class=argparse.RawDescriptionHelpFormatter,
-    )
-    p.add_argument("--side", choices=("right", "left"), default="right", help="arm (right)")
-    p.add_argument("--mass", type=float, default=75.0, help="body mass [kg] (75)")
-    p.add_argument("--height", type=float, default=1.75, help="body height [m] (1.75)")
-    p.add_argument(
-        "--upper-arm",
-        type=float,
-        default=None,
-        metavar="L1",
-        help="upper-arm length, shoulder to elbow centre [m] (default: from height)",
-    )
-    p.add_argument(
-        "--forearm",
-        type=float,
-        default=None,
-        metavar="L2",
-        help="forearm length, elbow to wrist centre [m] (default: from height)",
-    )
-    p.add_argument("--sex", choices=("male", "female"), default="male", help="de Leva table (male)")
-    p.add_argument(
-        "-o", "--output", required=True, metavar="FILE", help="output file, or - for stdout"
-    )
+        description=DESCRIPTION, examples=EXAMPLES)
+    add_arm_options(p, height_help="body height [m]: segment lengths (1.75)")
+    p.add_argument("--upper-arm", type=float, default=None, metavar="L1",
+                   help="upper-arm length, shoulder to elbow centre [m] (default: from the "
+                        "height)")
+    p.add_argument("--forearm", type=float, default=None, metavar="L2",
+                   help="forearm length, elbow to wrist centre [m] (default: from the height)")
+    p.add_argument("--sex", choices=("male", "female"), default="male",
+                   help="de Leva table of segment masses and inertias (male)")
+    p.add_argument("-o", "--output", required=True, metavar="FILE",
+                   help="output URDF file, or - for standard output")
     p.set_defaults(func=run)
 
 
@@ -71,9 +63,20 @@ def run(args: argparse.Namespace) -> int:
         forearm_length=args.forearm,
         sex=args.sex,
     )
+    import re
+
+    from ._common import summary
+
+    text = exo_ul7_urdf(args.side, **kwargs)
+    lengths = re.findall(r"L1=([\d.]+) m, L2=([\d.]+) m", text)
     if args.output == "-":
-        sys.stdout.write(exo_ul7_urdf(args.side, **kwargs))
-        return 0
-    path = write_exo_ul7_urdf(args.output, args.side, **kwargs)
-    print(f"wrote {path}", file=sys.stderr)
+        sys.stdout.write(text)
+        sys.stdout.flush()
+        where = "standard output"
+    else:
+        where = str(write_exo_ul7_urdf(args.output, args.side, **kwargs))
+    summary("urdf", f"{args.side} arm for {args.mass:g} kg, {args.height:g} m"
+                    + (f" (L1 {float(lengths[0][0]):.4f} m, L2 {float(lengths[0][1]):.4f} m)"
+                       if lengths else "")
+                    + f", written to {where}")
     return 0

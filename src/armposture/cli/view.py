@@ -21,6 +21,8 @@ import math
 import sys
 import time
 
+from ._common import add_arm_options, add_subcommand
+
 DESCRIPTION = """\
 Show arm postures in a 3D viewer (meshcat in the browser, served on 127.0.0.1 only):
 each posture is an arm in its own colour with a legend, with its elbow circle (all
@@ -47,30 +49,25 @@ non-zero exit).
 Prints the viewer's address (or the page written with --export)."""
 
 EXAMPLES = """\
-examples:
-  armposture view --wrist 0.2 0.3 -0.2 --swivel-deg -30 0
-  armposture view --csv postures.csv --fps 100 --export postures.html
-  armposture view --q-deg 30 -20 10 70 0 0 0 --manipulability --seconds 60"""
+armposture view --wrist 0.2 0.3 -0.2 --swivel-deg -30 0
+armposture view --csv postures.csv --fps 100 --export postures.html
+armposture view --q-deg 30 -20 10 70 0 0 0 --manipulability --seconds 60
+armposture swivel reach.csv -o - | armposture view --csv - --export - > reach.html"""
 
 
 def add_parser(subparsers: argparse._SubParsersAction) -> None:
     """Register the ``view`` subcommand."""
-    p = subparsers.add_parser(
-        "view",
+    p = add_subcommand(
+        subparsers, "view",
         help="show predicted and measured arm postures (meshcat, 127.0.0.1 only)",
-        description=DESCRIPTION,
-        epilog=EXAMPLES,
-        formatter_class=argparse.RawDescriptionHelpFormatter,
-    )
-    p.add_argument("--side", choices=("right", "left"), default="right",
-                   help="which EXO-UL7 arm the positions and angles are for (right)")
-    p.add_argument("--height", type=float, default=1.75, help="body height [m] (1.75)")
-    p.add_argument("--mass", type=float, default=75.0, help="body mass [kg] (75)")
+        description=DESCRIPTION, examples=EXAMPLES)
+    add_arm_options(p, height_help="body height [m]: segment lengths and the mouth target "
+                                   "(1.75)")
     src = p.add_mutually_exclusive_group()
     src.add_argument("--wrist", type=float, nargs=3, metavar=("X", "Y", "Z"),
                      help="wrist centre in the base frame [m] (default 0.15 0.4 -0.2)")
     src.add_argument("--q-deg", type=float, nargs="+", metavar="Q",
-                     help="joint angles of one posture [deg]")
+                     help="joint angles q1..q7 of one posture [deg]")
     src.add_argument("--csv", metavar="FILE",
                      help="CSV of joint angles (see above), or - for standard input")
     p.add_argument("--swivel-deg", type=float, nargs="*", default=[], metavar="PHI",
@@ -78,24 +75,32 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--within-limits", action="store_true",
                    help="refuse (error, non-zero exit) a posture outside the joint "
                         "limits instead of drawing it with a warning and a label")
-    p.add_argument("--fps", type=float, default=30.0, help="animation frame rate [1/s]")
+    p.add_argument("--fps", type=float, default=30.0,
+                   help="animation frame rate [frames per second] (30)")
     p.add_argument("--no-mouth", action="store_true", help="do not draw the mouth target")
     p.add_argument("--manipulability", action="store_true",
                    help="draw the manipulability ellipsoid of each still posture")
     p.add_argument("--export", metavar="FILE.html",
                    help="write an offline page (or - for standard output) and exit")
     p.add_argument("--seconds", type=float, default=None,
-                   help="serve for this long then exit (default: until Ctrl-C)")
+                   help="serve for this long [s] then exit (default: until Ctrl-C)")
     p.set_defaults(func=run)
 
 
 def _read_csv(path: str, nq: int):
-    """Joint angles by posture name from a CSV file, each ``(frames, nq)`` [rad]."""
+    """Joint angles by posture name from a CSV file (``-``: standard input).
+
+    Returns:
+        ``{name: (q, rows)}``: the joint angles ``(frames, nq)`` [rad] and, per frame,
+        its 1-based data row in the file (the first row below the header is 1).
+    """
     import csv
 
     import numpy as np
 
     from ..exceptions import DataFileError
+
+    shown = "standard input" if path == "-" else path
 
     try:
         if path == "-":
@@ -104,9 +109,9 @@ def _read_csv(path: str, nq: int):
             with open(path, newline="", encoding="utf-8") as handle:
                 rows = list(csv.DictReader(handle))
     except OSError as exc:
-        raise DataFileError(f"cannot read {path}: {exc}") from exc
+        raise DataFileError(f"cannot read {shown}: {exc}") from exc
     if not rows:
-        raise DataFileError(f"{path} has no data rows (a header line, then one row per frame)")
+        raise DataFileError(f"{shown} has no data rows (a header line, then one row per frame)")
     header = list(rows[0])
     rad = [f"q{i}" for i in range(1, nq + 1)]
     deg = [f"q{i}_deg" for i in range(1, nq + 1)]
@@ -116,24 +121,27 @@ def _read_csv(path: str, nq: int):
         cols, factor = deg, math.pi / 180.0
     else:
         raise DataFileError(
-            f"{path}: expected columns {', '.join(rad)} [rad] or {', '.join(deg)} [deg], "
+            f"{shown}: expected columns {', '.join(rad)} [rad] or {', '.join(deg)} [deg], "
             f"found {header}"
         )
     groups: dict[str, list[list[float]]] = {}
+    numbers: dict[str, list[int]] = {}
     for k, row in enumerate(rows, start=1):
         try:
             values = [float(row[c]) * factor for c in cols]
         except (TypeError, ValueError) as exc:
-            raise DataFileError(f"{path}, data row {k} (the first row below the header is "
+            raise DataFileError(f"{shown}, data row {k} (the first row below the header is "
                                 f"1): not a number ({exc})") from exc
         if not all(math.isfinite(v) for v in values):
-            raise DataFileError(f"{path}, data row {k} (the first row below the header is "
+            raise DataFileError(f"{shown}, data row {k} (the first row below the header is "
                                 f"1): NaN or infinity in a joint angle; remove or fill the row")
-        groups.setdefault(row.get("posture") or "measured", []).append(values)
-    return {name: np.array(v) for name, v in groups.items()}
+        name = row.get("posture") or "measured"
+        groups.setdefault(name, []).append(values)
+        numbers.setdefault(name, []).append(k)
+    return {name: (np.array(v), numbers[name]) for name, v in groups.items()}
 
 
-def _check_limits(arm, name: str, q, refuse: bool) -> bool:
+def _check_limits(arm, name: str, q, refuse: bool, rows=None) -> bool:
     """Warn about (or refuse) joints of ``q`` outside the arm's limits.
 
     Args:
@@ -141,6 +149,8 @@ def _check_limits(arm, name: str, q, refuse: bool) -> bool:
         name: the posture's name.
         q: joint angles, shape ``(nq,)`` or ``(frames, nq)`` [rad].
         refuse: raise instead of warning.
+        rows: the 1-based data row of each frame in the input CSV (None: not from a
+            file; frames are then numbered from 1).
 
     Returns:
         Whether a joint is outside its limits (warned on standard error).
@@ -162,8 +172,9 @@ def _check_limits(arm, name: str, q, refuse: bool) -> bool:
     lines = []
     for j in np.flatnonzero(outside.any(axis=0)):
         k = int(np.argmax(excess[:, j]))
-        where = (f" (frame {k}; {int(outside[:, j].sum())} of {len(q)} frames outside)"
-                 if len(q) > 1 else "")
+        row = f"data row {rows[k]}" if rows is not None else f"frame {k + 1}"
+        where = (f" ({row}; {int(outside[:, j].sum())} of {len(q)} frames outside)"
+                 if len(q) > 1 else (f" ({row})" if rows is not None else ""))
         lines.append((float(excess[k, j]), j, float(q[k, j]),
                       f"posture '{name}' is outside the joint limits: "
                       f"{arm.joint_names[j]} = {math.degrees(q[k, j]):.1f} deg, limits "
@@ -199,6 +210,7 @@ def run(args: argparse.Namespace) -> int:
     from .. import load_exo_ul7
     from ..exceptions import InputError
     from ..viz import ArmViewer
+    from ._common import summary as say
 
     arm = load_exo_ul7(args.side, body_mass=args.mass, height=args.height)
     mouth = None
@@ -213,13 +225,15 @@ def run(args: argparse.Namespace) -> int:
     try:
         still: dict[str, np.ndarray] = {}
         moving: dict[str, np.ndarray] = {}
+        rows: dict[str, list[int]] = {}
         if args.q_deg is not None:
             if len(args.q_deg) != arm.nq:
                 raise InputError(f"--q-deg needs {arm.nq} angles, got {len(args.q_deg)}")
             still["measured"] = np.radians(args.q_deg)
         elif args.csv is not None:
-            for name, q in _read_csv(args.csv, arm.nq).items():
+            for name, (q, numbers) in _read_csv(args.csv, arm.nq).items():
                 (still if len(q) == 1 else moving)[name] = q[0] if len(q) == 1 else q
+                rows[name] = numbers
         else:
             wrist = np.array(args.wrist if args.wrist is not None else (0.15, 0.4, -0.2))
             if mouth is not None:
@@ -234,7 +248,7 @@ def run(args: argparse.Namespace) -> int:
                                                            limits="ignore")
             if not still:
                 still["lowest elbow"] = arm.inverse(wrist, 0.0, limits="ignore")
-        outside = {name: _check_limits(arm, name, q, args.within_limits)
+        outside = {name: _check_limits(arm, name, q, args.within_limits, rows.get(name))
                    for name, q in {**still, **moving}.items()}
         for name, q in still.items():
             viewer.add_posture(name, q, elbow_circle=True, swivel=True,
@@ -252,16 +266,18 @@ def run(args: argparse.Namespace) -> int:
                    + (f", {n_frames} frames at {args.fps:g} per second" if moving else ""))
         if args.export == "-":
             sys.stdout.write(viewer.static_html(title=f"armposture view ({args.side} arm)"))
-            print(f"armposture view: {summary} written to standard output", file=sys.stderr)
+            sys.stdout.flush()
+            say("view", f"{summary} written to standard output")
             return 0
         if args.export:
             path = viewer.save_html(args.export, title=f"armposture view ({args.side} arm)")
-            print(f"wrote {path}: {summary}")
+            say("view", f"{summary} written to {path}")
             return 0
         print(f"viewer: {viewer.url}  (127.0.0.1 only; Ctrl-C to stop)", flush=True)
         deadline = None if args.seconds is None else time.monotonic() + args.seconds
         while deadline is None or time.monotonic() < deadline:
             time.sleep(0.2)
+        say("view", f"{summary} served at {viewer.url} for {args.seconds:g} s")
         return 0
     finally:
         viewer.close()

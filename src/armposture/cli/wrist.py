@@ -4,15 +4,14 @@ Runs the clock-game protocol hand-held and on the simulated robot, the
 identification of the PS axis, the force-control study (perceived inertia,
 Table I) and the real recordings, and writes CSV/JSON tables and PNG figures to
 ``-o DIR`` (built aside and swapped in whole; the command and seed recorded in
-``.armposture-output.json``). The work is imported inside :func:`run` so that ``armposture --help``
-stays fast.
+``.armposture-output.json``).
 """
 
 from __future__ import annotations
 
 import argparse
 
-from ._common import seed
+from ._common import add_study_options, add_subcommand, folder
 
 DESCRIPTION = """\
 The wrist studies of Campolo et al. and Tagliamonte et al.: Donders surfaces of
@@ -22,34 +21,28 @@ identification of the robot's PS axis, its perceived inertia and Table I, and th
 Donders fits of the real recordings (wheelchair racing, drill postures) when the
 data folder is found.
 
-Output (DIR): CSV tables (coefficients C1-C6 without unit; torques in N m), a JSON
-summary and PNG figures. Prints the main numbers next to the papers'."""
+Output (DIR, a folder): CSV tables (Donders coefficients C1-C6 without unit, for
+the rotation vector tan(theta/2) * axis of the hand in the forearm; torques in N m;
+inertias in kg m^2), a JSON summary (wrist_results.json) and PNG figures. Prints the
+main numbers next to the papers', then a one-line summary on standard error."""
 
 EXAMPLES = """\
-examples:
-  armposture wrist -o out/wrist --quick
-  armposture wrist -o out/wrist --data ../shared/data --seed 2"""
+armposture wrist -o out/wrist --quick
+armposture wrist -o out/wrist --data ../shared/data --seed 2"""
 
 
 def add_parser(subparsers: argparse._SubParsersAction) -> None:
     """Register the ``wrist`` subcommand."""
-    p = subparsers.add_parser(
-        "wrist",
+    p = add_subcommand(
+        subparsers, "wrist",
         help="wrist pointing: Donders surfaces, InMotion3 identification and force control",
-        description=DESCRIPTION,
-        epilog=EXAMPLES,
-        formatter_class=argparse.RawDescriptionHelpFormatter,
-    )
-    p.add_argument("-o", "--out", required=True, metavar="DIR",
-                   help="output folder for tables and figures")
-    p.add_argument("--quick", action="store_true", help="small settings (a few seconds)")
-    p.add_argument("--seed", type=seed, default=0, help="seed of every random generator")
-    p.add_argument(
-        "--data",
-        default=None,
-        help="folder of the real recordings (default: $ARMPOSTURE_DATA or ../shared/data)",
-    )
-    p.add_argument("--no-figures", action="store_true", help="tables only")
+        description=DESCRIPTION, examples=EXAMPLES)
+    add_study_options(p, out_help="output folder of the tables and figures",
+                      quick_help="small settings (a few seconds)")
+    p.add_argument("--data", default=None, metavar="DIR", type=folder,
+                   help="folder of the real recordings (default: $ARMPOSTURE_DATA or "
+                        "../shared/data; a folder, so not '-')")
+    p.add_argument("--no-figures", action="store_true", help="tables only, no PNG figures")
     p.set_defaults(func=run)
 
 
@@ -59,7 +52,7 @@ def run(args: argparse.Namespace) -> int:
 
     from ..exceptions import DataFileError
     from ..studies.wrist import run_study
-    from ._common import output_folder
+    from ._common import output_folder, summary
 
     if args.data and not Path(args.data).is_dir():
         raise DataFileError(f"--data {args.data}: no such folder of recordings.")
@@ -101,5 +94,6 @@ def run(args: argparse.Namespace) -> int:
               f"{real['drill_missing']} of {real['drill_rows']} rows are NaN "
               "(reported, not used)")
     n_fig = len(res.get("figures", []))
-    print(f"wrote {len(res['files'])} tables and {n_fig} figures to {args.out}")
+    summary("wrist", f"{len(res['files'])} tables and {n_fig} figures written to {args.out} "
+                     f"(seed {args.seed}{', quick' if args.quick else ''})")
     return 0

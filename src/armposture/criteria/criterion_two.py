@@ -217,7 +217,8 @@ def _check_reach(arm: Arm, wrist: np.ndarray) -> None:
         raise UnreachableError(
             f"wrist sample {k} at {d[k]:.6g} m from the shoulder is out of reach: it must lie in "
             f"[{abs(l1 - l2):.6g}, {l1 + l2:.6g}] m (after smoothing; {int(bad.sum())} sample(s) "
-            "out of reach).", index=k, argument="wrist"
+            "out of reach).", index=k, argument="wrist", value=float(d[k]),
+            lower=abs(l1 - l2), upper=l1 + l2
         )
 
 
