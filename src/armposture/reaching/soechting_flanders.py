@@ -59,7 +59,7 @@ from .._validation import as_vectors, check_fields, side_sign
 from ..exceptions import InputError
 from ..kinematics.swivel import swivel_angle
 from ..model.anthropometry import check_height
-from .subject import _PAPER_BODIES, _SHARED_FIELD_KINDS, _Body, _Measurement
+from ._subject_fields import PAPER_BODIES, SUBJECT_FIELD_KINDS, SubjectBody, SubjectMeasurement
 
 __all__ = [
     "SOECHTING_FLANDERS_1989_DEG",
@@ -211,7 +211,7 @@ def fingertip_axis_swivel(
 
 
 @dataclass(frozen=True)
-class _SoechtingFlandersPosture(_Body):
+class _SoechtingFlandersPosture(SubjectBody):
     """The posture fields of :class:`IndependentSubject` (after the body fields)."""
 
     offsets_deg: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 0.0)
@@ -219,7 +219,7 @@ class _SoechtingFlandersPosture(_Body):
 
 
 @dataclass(frozen=True)
-class IndependentSubject(_Measurement, _SoechtingFlandersPosture):
+class IndependentSubject(SubjectMeasurement, _SoechtingFlandersPosture):
     """A SIMULATED subject whose posture follows Soechting and Flanders (1989).
 
     Fields in the order ``name, height, body_mass, sex, offsets_deg, trial_sd_deg,
@@ -233,7 +233,7 @@ class IndependentSubject(_Measurement, _SoechtingFlandersPosture):
     """
 
     def __post_init__(self) -> None:
-        check_fields(self, **_SHARED_FIELD_KINDS, trial_sd_deg="non-negative")
+        check_fields(self, **SUBJECT_FIELD_KINDS, trial_sd_deg="non-negative")
         check_height(self.height)
 
     model = INDEPENDENT_MODEL
@@ -273,11 +273,11 @@ def default_independent_subjects(seed: int = 0, n: int = 5) -> list[IndependentS
     choice: the sources give no between-subject spread).
     """
     rng = np.random.default_rng(seed)
-    if not 1 <= n <= len(_PAPER_BODIES):
-        raise InputError(f"n must be 1-{len(_PAPER_BODIES)}, got {n}")
+    if not 1 <= n <= len(PAPER_BODIES):
+        raise InputError(f"n must be 1-{len(PAPER_BODIES)}, got {n}")
     out = []
     for i in range(n):
-        h, m, sex = _PAPER_BODIES[i]
+        h, m, sex = PAPER_BODIES[i]
         o = [float(v) for v in rng.normal(scale=DEFAULT_SUBJECT_SD_DEG, size=4)]
         out.append(IndependentSubject(f"S{i + 1}", h, m, sex, (o[0], o[1], o[2], o[3])))
     return out

@@ -47,6 +47,8 @@ import numpy as np
 from .._validation import as_int, check_fields
 from ..exceptions import InputError
 from ..trajectories import minimum_jerk
+from ._subject_fields import PAPER_BODIES, SUBJECT_FIELD_KINDS, SubjectBody, SubjectMeasurement
+from ._subject_fields import SubjectLengths as SubjectLengths  # still importable from here
 from .protocol import PROTOCOL_TARGETS, TrialSpec, WorkspaceGeometry, protocol_targets, sessions
 
 __all__ = [
@@ -101,88 +103,8 @@ class PostureSubject(Protocol):
                      rng: np.random.Generator) -> np.ndarray: ...
 
 
-class SubjectLengths:
-    """Segment lengths and mouth target of a simulated subject, from its stature.
-
-    Mixed into the subject dataclasses (:class:`SubjectModel`,
-    :class:`~armposture.reaching.soechting_flanders.IndependentSubject`), which hold
-    ``height`` and the optional ``upper_arm_length``, ``forearm_length`` and
-    ``hand_length`` [m] (None: Drillis and Contini's fraction of the height).
-    """
-
-    height: float
-    upper_arm_length: float | None
-    forearm_length: float | None
-    hand_length: float | None
-
-    @property
-    def l1(self) -> float:
-        """Upper-arm length [m]."""
-        return self.upper_arm_length or 0.186 * self.height
-
-    @property
-    def l2(self) -> float:
-        """Forearm length [m]."""
-        return self.forearm_length or 0.146 * self.height
-
-    @property
-    def hand(self) -> float:
-        """Wrist-to-fingertip length [m]."""
-        return self.hand_length or 0.108 * self.height
-
-    def mouth(self) -> np.ndarray:
-        """Criterion I's virtual target for this subject (base frame) [m]."""
-        from ..criteria.target import mouth_target
-
-        return np.asarray(mouth_target(self.height, "right"), dtype=np.float64)
-
-
-#: Statures [m], body masses [kg] and sexes of the paper's five subjects (three men,
-#: two women), the bodies of :func:`default_subjects` and
-#: :func:`~armposture.reaching.soechting_flanders.default_independent_subjects`.
-_PAPER_BODIES: tuple[tuple[float, float, str], ...] = (
-    (1.80, 80.0, "male"), (1.75, 72.0, "male"), (1.70, 66.0, "male"),
-    (1.66, 58.0, "female"), (1.60, 54.0, "female"))
-
-
 @dataclass(frozen=True)
-class _Body:
-    """The first fields of every simulated subject: its label and body."""
-
-    name: str
-    height: float = 1.75
-    body_mass: float = 75.0
-    sex: str = "male"
-
-
-@dataclass(frozen=True)
-class _Measurement(SubjectLengths):
-    """The last fields of every simulated subject: measurement and segment lengths.
-
-    A subject class lists it first among its bases, after the posture fields'
-    class, so that these fields come after the posture fields (a dataclass orders
-    the fields of its bases from the last base to the first).
-    """
-
-    marker_noise: float = 0.002
-    pointing_sd: float = 0.003
-    rate: float = 50.0
-    upper_arm_length: float | None = None
-    forearm_length: float | None = None
-    hand_length: float | None = None
-
-
-#: :func:`~armposture._validation.check_fields` kinds of the fields of
-#: :class:`_Body` and :class:`_Measurement`.
-_SHARED_FIELD_KINDS: dict[str, str] = {
-    "name": "text", "height": "positive", "body_mass": "positive", "sex": "text",
-    "marker_noise": "non-negative", "pointing_sd": "non-negative", "rate": "positive",
-    "upper_arm_length": "positive or None", "forearm_length": "positive or None",
-    "hand_length": "positive or None"}
-
-
-@dataclass(frozen=True)
-class _LoweredCriterionOne(_Body):
+class _LoweredCriterionOne(SubjectBody):
     """The posture fields of :class:`SubjectModel` (after the body fields)."""
 
     lowering: tuple[float, float, float] = (math.radians(20.0), 0.0, 0.0)
@@ -192,7 +114,7 @@ class _LoweredCriterionOne(_Body):
 
 
 @dataclass(frozen=True)
-class SubjectModel(_Measurement, _LoweredCriterionOne):
+class SubjectModel(SubjectMeasurement, _LoweredCriterionOne):
     """Parameters of one simulated subject (lengths [m], angles [rad], times [s]).
 
     Attributes:
@@ -214,7 +136,7 @@ class SubjectModel(_Measurement, _LoweredCriterionOne):
     """
 
     def __post_init__(self) -> None:
-        check_fields(self, **_SHARED_FIELD_KINDS, hysteresis="non-negative", bump="real",
+        check_fields(self, **SUBJECT_FIELD_KINDS, hysteresis="non-negative", bump="real",
                      trial_sd="non-negative")
 
 
@@ -259,11 +181,11 @@ def default_subjects(seed: int = 0, n: int = 5) -> list[SubjectModel]:
     """
     rng = np.random.default_rng(as_int(seed, "seed", low=0))
     n = as_int(n, "n")
-    if not 1 <= n <= len(_PAPER_BODIES):
-        raise InputError(f"n must be 1-{len(_PAPER_BODIES)}, got {n}")
+    if not 1 <= n <= len(PAPER_BODIES):
+        raise InputError(f"n must be 1-{len(PAPER_BODIES)}, got {n}")
     out = []
     for i in range(n):
-        h, m, sex = _PAPER_BODIES[i]
+        h, m, sex = PAPER_BODIES[i]
         out.append(
             SubjectModel(
                 name=f"S{i + 1}",
