@@ -1,4 +1,4 @@
-"""Fault injection for :class:`armposture.criteria.SwivelStream` (issue 11).
+"""Fault injection for :class:`armposture.criteria.SwivelStream`.
 
 A seeded schedule mixes smooth reaches (minimum-jerk, 100 Hz) between random wrists
 reached by postures inside the joint limits, steps and jumps between such wrists

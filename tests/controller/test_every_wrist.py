@@ -1,4 +1,4 @@
-"""Every wrist with a non-empty feasible set gets a posture inside the limits (issue 11).
+"""Every wrist with a non-empty feasible set gets a posture inside the limits.
 
 10,000 random wrists for Criterion I (batch and stream), 600 for the Criterion II
 estimators in CI (``python tests/controller/faults.py --wrists 10000`` runs them all at

@@ -1,4 +1,4 @@
-"""The exported C function against the Python estimator (issue 11, item 4).
+"""The exported C function against the Python estimator.
 
 Compiled with the system C compiler (``cc -O2 -std=c99 ... -lm``); skipped with a
 reason when there is none. The Python side is the library's Criterion I closed form

@@ -1,4 +1,4 @@
-"""Fault injection into the streaming estimator (issue 11): every update answers validly
+"""Fault injection into the streaming estimator: every update answers validly
 or raises the specific error and leaves the stream as it was; the first valid sample after
 any fault is answered. CI sizes here; the full 100,000 updates per criterion run with
 ``python tests/controller/faults.py --updates 100000`` (counts in the closing note).

@@ -1,4 +1,4 @@
-"""The vectorised dynamics and the compiled candidate kernel of Criterion II (issue 11).
+"""The vectorised dynamics and the compiled candidate kernel of Criterion II.
 
 Both are checked against independent references: ``pinocchio.rnea`` posture by posture,
 and the NumPy path of the same search.
@@ -14,6 +14,7 @@ import pytest
 import armposture
 from armposture.criteria import criterion_two, load_criterion_two
 from armposture.criteria.criterion_two import CandidateDynamics, GreedyStepper
+from armposture.exceptions import UnreachableError
 from armposture.kinematics import Fan
 
 
@@ -85,6 +86,61 @@ def test_compiled_candidates_equal_the_numpy_path(tmp_path, monkeypatch):
     assert np.allclose(a[0][ok], b[0][ok], rtol=1e-10, atol=1e-10)
     for x, y in zip(a[1:], b[1:], strict=True):
         assert np.allclose(x[ok], y[ok], rtol=1e-10, atol=1e-10)
+
+
+@needs_cc
+def test_compiled_branch_choice_is_the_one_of_arm_inverse(tmp_path, monkeypatch):
+    """The C prepare step picks the branch Arm.inverse picks with q_reference (limits
+    ignored) and unwraps it to within pi of the previous joints, as the NumPy path."""
+    monkeypatch.setenv("ARMPOSTURE_CACHE", str(tmp_path))
+    arm = armposture.load_exo_ul7("right")
+    stepper = GreedyStepper(arm, load_criterion_two(), native=True)
+    rng = np.random.default_rng(17)
+    checked = 0
+    for _ in range(40):
+        w = rng.uniform([-0.2, 0.1, -0.3], [0.25, 0.4, 0.15])
+        phi = float(rng.uniform(-np.pi, np.pi))
+        try:
+            q_all = np.asarray(arm.inverse_all(w, phi).q)
+        except UnreachableError:
+            continue
+        for b in range(q_all.shape[0]):
+            # a previous posture near branch b, shifted by whole turns on some joints
+            q_prev = q_all[b, :4] + 0.05 * rng.standard_normal(4)
+            q_prev += 2 * np.pi * rng.integers(-1, 2, size=4)
+            ctx = stepper._native_context(w, phi, q_prev, np.zeros(4), np.zeros(4), 0.01)
+            assert ctx is not None
+            q_ref = stepper.reference(w, phi, q_prev, 0)
+            np.testing.assert_allclose(ctx[1].params[2:6], q_ref, rtol=0, atol=1e-12)
+            checked += 1
+    assert checked > 40
+
+
+@needs_cc
+def test_compiled_evaluation_grows_past_its_buffers(tmp_path, monkeypatch):
+    monkeypatch.setenv("ARMPOSTURE_CACHE", str(tmp_path))
+    arm = armposture.load_exo_ul7("right")
+    cfg = load_criterion_two()
+    native = GreedyStepper(arm, cfg, native=True)
+    plain = GreedyStepper(arm, cfg, native=False)
+    w = np.array([0.1, 0.35, -0.2])
+    q_prev = np.asarray(arm.nearest_feasible(w, -0.5).q)[:4]
+    qd_prev, tau_prev = np.full(4, 0.3), np.array([1.0, -2.0, 0.5, 3.0])
+    phis = np.linspace(-np.pi, np.pi, 1001)
+    ctx_n = native._native_context(w, -0.5, q_prev, qd_prev, tau_prev, 0.01)
+    a = native.evaluate(ctx_n, phis, q_prev, qd_prev, tau_prev, 0.01)
+    fan, q_ref = plain._fan(w, q_prev, -0.5, 0)
+    b = plain.evaluate((fan, q_ref, [None], w), phis, q_prev, qd_prev, tau_prev, 0.01)
+    ok = np.isfinite(b[0])
+    assert ok.sum() > 200 and np.array_equal(np.isfinite(a[0]), ok)
+    for x, y in zip(a, b, strict=True):
+        assert np.allclose(x[ok], y[ok], rtol=1e-10, atol=1e-10)
+    # a step after the grown evaluation still agrees with the NumPy path
+    got_n = native.step(w, -0.5, q_prev, qd_prev, tau_prev, 0.01, 1)
+    got_p = plain.step(w, -0.5, q_prev, qd_prev, tau_prev, 0.01, 1)
+    assert abs(got_n[0] - got_p[0]) < 1e-9
+    for x, y in zip(got_n[1:], got_p[1:], strict=True):
+        assert np.allclose(x, y, rtol=1e-9, atol=1e-9)
 
 
 @needs_cc

@@ -1,5 +1,5 @@
 """The stereographic SEW angle (Elias and Wen, arXiv 2307.13122) and its exact
-conversion to and from the swivel angle (issue 11, item 2)."""
+conversion to and from the swivel angle."""
 
 from __future__ import annotations
 

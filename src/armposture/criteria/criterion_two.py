@@ -44,6 +44,7 @@ inverse kinematics at the initial swivel angle (central differences of
 from __future__ import annotations
 
 import math
+import threading
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
@@ -507,6 +508,16 @@ class GreedyStepper:
         self.offsets = config.local_resolution * np.arange(-half, half + 1)
         self.fine_offsets = config.local_resolution / 5.0 * np.arange(-5, 6)
         self._candidates = np.concatenate([self.offsets, self.grid, [0.0]])
+        # the compiled path's buffers: [local, grid, previous] of the whole-circle
+        # evaluation (the grid written once), then the local, fine and parabola ones
+        self._lock = threading.Lock()
+        self._ws = None
+        if self.native is not None:
+            n_local = self.offsets.size
+            self._ws = self.native.workspace(self._candidates.size + n_local
+                                             + self.fine_offsets.size + 1)
+            self._ws.phi[n_local:n_local + self.grid.size] = self.grid
+        self._tau_by_joint = sel == [0, 1, 2, 3]
 
     @property
     def vectorised(self) -> CandidateDynamics | None:
@@ -543,11 +554,18 @@ class GreedyStepper:
                                    argument="wrist") from None
 
     def evaluate(self, context, swivels, q_prev, qd_prev, tau_prev, dt):
-        """Cost (inf outside the limits), q, qd, qdd, tau for candidates ``(N,)``."""
+        """Cost (inf outside the limits), q, qd, qdd, tau for candidates ``(N,)``.
+
+        ``context``: a compiled one of :meth:`_native_context` or a NumPy one
+        ``(fan, q_ref, [None], wrist)``. New arrays (not views of the buffers).
+        """
         if context[0] == "native":
-            out = self.native.evaluate(context[1], np.asarray(swivels, float), context[2])
-            return (out[:, 0], out[:, 1:5], out[:, 5:9], out[:, 9:13],
-                    out[:, self._tau_columns])
+            with self._lock:
+                swivels = np.asarray(swivels, float).reshape(-1)
+                self._ws.slot(0, swivels.size)[:] = swivels
+                rows = self._ws.run(0, swivels.size).copy()
+            return (rows[:, 0], rows[:, 1:5], rows[:, 5:9], rows[:, 9:13],
+                    rows[:, self._tau_columns])
         fan, q_ref, consts, wrist = context
         q, ok = fan.angles(swivels)
         q = q[:, :4]
@@ -566,6 +584,22 @@ class GreedyStepper:
                 tau[ok] = self.dynamics.torques(q[ok], qd[ok], qdd[ok])
         cost = np.where(ok, step_work(tau_prev, tau, (q - q_prev)[:, self.sel]), np.inf)
         return cost, q, qd, qdd, tau
+
+    def _rows(self, context, start: int, swivels, args) -> np.ndarray:
+        """:meth:`evaluate` as rows ``[cost, q (4), qd (4), qdd (4), tau]``.
+
+        The compiled path's layout; there a view of the buffer rows from ``start``.
+        """
+        if context[0] == "native":
+            return context[1].run(start, swivels.size)
+        cost, q, qd, qdd, tau = self.evaluate(context, swivels, *args)
+        return np.column_stack([cost, q, qd, qdd, tau])
+
+    def _candidates_at(self, context, start: int, n: int) -> np.ndarray:
+        """Where to write ``n`` candidates: the buffer slot, or a new array (NumPy)."""
+        if context[0] == "native":
+            return context[1].slot(start, n)
+        return np.empty(n)
 
     def step(self, wrist, phi_prev, q_prev, qd_prev, tau_prev, dt, index: int,
              phi_before: float | None = None):
@@ -590,12 +624,13 @@ class GreedyStepper:
         """
         wrist = np.asarray(wrist, float)
         q_prev = np.asarray(q_prev, float)
-        ctx = self._native_context(wrist, phi_prev, q_prev, qd_prev, tau_prev, dt)
-        if ctx is not None:
-            got = self._search(ctx, wrist, phi_prev, q_prev, qd_prev, tau_prev, dt,
-                               phi_before, restart=False)
-            if got is not None:
-                return got
+        with self._lock:
+            ctx = self._native_context(wrist, phi_prev, q_prev, qd_prev, tau_prev, dt)
+            if ctx is not None:
+                got = self._search(ctx, wrist, phi_prev, q_prev, qd_prev, tau_prev, dt,
+                                   phi_before, restart=False)
+                if got is not None:
+                    return got
         fan, q_ref = self._fan(wrist, self.reference(wrist, phi_prev, q_prev, index),
                                phi_prev, index)
         ctx = (fan, q_ref, [None], wrist)
@@ -624,37 +659,27 @@ class GreedyStepper:
         The four branches at ``phi_prev`` come from the compiled kernel; the one of
         smallest squared wrapped distance to ``q_prev`` (the rule of
         :meth:`Arm.inverse` with ``q_reference``, first on ties) is the branch of the
-        search and its unwrapped joints the reference.
+        search and its unwrapped joints the reference (both in C,
+        :meth:`~armposture.criteria.native.StepWorkspace.prepare`). None without the
+        compiled kernel or when a branch is not finite (a degenerate wrist). The
+        context lives in this stepper's buffers: valid until the next call.
         """
-        if self.native is None:
+        ws = self._ws
+        if ws is None:
             return None
-        qb, _ = self.native.branches(wrist, phi_prev)
-        rows = qb.tolist()
-        if not all(math.isfinite(v) for row in rows for v in row):
+        inputs = ws.inputs
+        if self._tau_by_joint:
+            np.concatenate((wrist, q_prev, qd_prev, tau_prev), out=inputs[:15])
+        else:
+            np.concatenate((wrist, q_prev, qd_prev), out=inputs[:11])
+            tau = np.zeros(4)
+            tau[self.sel] = tau_prev
+            inputs[11:15] = tau
+        inputs[15] = phi_prev
+        inputs[16] = dt
+        if not ws.prepare():
             return None
-        # in Python floats, the same operations as NumPy's on these 16 values (float %
-        # is NumPy's remainder; the row sums left to right as NumPy's for 4 values)
-        qp = q_prev.tolist()
-        two_pi = 2.0 * math.pi
-        best_b, best_d = 0, math.inf
-        for k, row in enumerate(rows):
-            dist = 0.0
-            for j in range(4):
-                d = (row[j] - qp[j] + math.pi) % two_pi - math.pi
-                dist = d * d if j == 0 else dist + d * d
-            if dist < best_d:  # first on ties, as argmin
-                best_b, best_d = k, dist
-        b = best_b
-        params = np.zeros(19)  # the layout of native.PARAMETERS
-        params[0] = 1.0 - 2.0 * (b // 2)
-        params[1] = 1.0 - 2.0 * (b % 2)
-        params[2:6] = [qp[j] + ((rows[b][j] - qp[j] + math.pi) % two_pi - math.pi)
-                       for j in range(4)]  # q_ref: q_prev + wrap_angle_closed_below(qb[b] - q_prev)
-        params[6:10] = q_prev
-        params[10:14] = qd_prev
-        params[14:18][self.sel] = tau_prev
-        params[18] = dt
-        return ("native", wrist, params)
+        return ("native", ws)
 
     def _search(self, ctx, wrist, phi_prev, q_prev, qd_prev, tau_prev, dt, phi_before, *,
                 restart: bool, index: int = 0):
@@ -662,15 +687,22 @@ class GreedyStepper:
         args = (q_prev, qd_prev, tau_prev, dt)
         predicted = phi_prev if phi_before is None else 2.0 * phi_prev - phi_before
         n_local = self.offsets.size
-        # [local grid, whole-circle grid, previous angle], the grid part written once
-        candidates = self._candidates.copy()
-        local = np.add(predicted, self.offsets, out=candidates[:n_local])
+        # [local grid, whole-circle grid, previous angle]; in the compiled path's
+        # buffer the grid part is written once
+        n = self._candidates.size
+        if ctx[0] == "native":
+            candidates = ctx[1].slot(0, n)
+        else:
+            candidates = self._candidates.copy()
+        np.add(predicted, self.offsets, out=candidates[:n_local])
         candidates[-1] = phi_prev
-        cost, q, qd, qdd, tau = self.evaluate(ctx, candidates, *args)
-        best = int(cost.argmin())
-        if not np.isfinite(cost[best]) and not restart:
+        rows = self._rows(ctx, 0, candidates, args)
+        used = n
+        best = int(rows[:, 0].argmin())
+        if not math.isfinite(rows[best, 0]) and not restart:
             return None
-        if not np.isfinite(cost[best]):
+        tau_columns = self._tau_columns if ctx[0] == "native" else slice(13, None)
+        if not math.isfinite(rows[best, 0]):
             # The branch continuous with the previous posture may leave the limits
             # everywhere while another branch stays inside: restart from the exact
             # nearest feasible posture (over every branch).
@@ -685,36 +717,45 @@ class GreedyStepper:
             fan, q_ref = self._fan(wrist, q_prev + wrap_angle_closed_below(q_f - q_prev),
                                    got.swivel, index)
             ctx = (fan, q_ref, [None], wrist)
-            candidates = np.concatenate([local, self.grid, [phi_prev], [got.swivel]])
-            cost, q, qd, qdd, tau = self.evaluate(ctx, candidates, *args)
-            best = int(cost.argmin())
-            if not np.isfinite(cost[best]):
+            candidates = np.concatenate([candidates[:n_local], self.grid, [phi_prev],
+                                         [got.swivel]])
+            rows = self._rows(ctx, 0, candidates, args)
+            best = int(rows[:, 0].argmin())
+            if not math.isfinite(rows[best, 0]):
                 raise JointLimitError(
                     f"wrist sample {index} at {np.round(wrist, 4).tolist()} m: no candidate of "
                     "the nearest feasible branch is inside the joint limits.", index=index,
                     argument="wrist")
         phi = float(candidates[best])
-        out = (cost[best], q[best], qd[best], qdd[best], tau[best])
+        row = rows[best]
         if best >= n_local:
-            local = phi + self.offsets
-            lc, lq, lqd, lqdd, ltau = self.evaluate(ctx, local, *args)
-            k = int(lc.argmin())
-            if lc[k] < out[0]:
-                phi, out = float(local[k]), (lc[k], lq[k], lqd[k], lqdd[k], ltau[k])
+            local = np.add(phi, self.offsets, out=self._candidates_at(ctx, used, n_local))
+            lrows = self._rows(ctx, used, local, args)
+            used += n_local
+            k = int(lrows[:, 0].argmin())
+            if lrows[k, 0] < row[0]:
+                phi, row = float(local[k]), lrows[k]
         # a finer grid over +-1 local step: the cost can have kinks (zero crossings of
         # the torques) narrower than the local step
-        fine = phi + self.fine_offsets
-        fc, fq, fqd, fqdd, ftau = self.evaluate(ctx, fine, *args)
+        fine = np.add(phi, self.fine_offsets,
+                      out=self._candidates_at(ctx, used, self.fine_offsets.size))
+        frows = self._rows(ctx, used, fine, args)
+        used += fine.size
+        fc = frows[:, 0]
         kf = int(fc.argmin())
-        if fc[kf] < out[0]:
-            phi, out = float(fine[kf]), (fc[kf], fq[kf], fqd[kf], fqdd[kf], ftau[kf])
+        if fc[kf] < row[0]:
+            phi, row = float(fine[kf]), frows[kf]
         x = _parabola_vertex(fine, fc, kf, periodic=False)
         if x is not None:
-            c1, q1, qd1, qdd1, tau1 = self.evaluate(ctx, np.array([x]), *args)
-            if c1[0] < out[0]:
-                phi, out = x, (c1[0], q1[0], qd1[0], qdd1[0], tau1[0])
+            one = self._candidates_at(ctx, used, 1)
+            one[0] = x
+            xrows = self._rows(ctx, used, one, args)
+            if xrows[0, 0] < row[0]:
+                phi, row = x, xrows[0]
+        row = row.copy()  # the buffers are reused by the next step
         # in Python floats (float % is NumPy's remainder: the same bits)
-        return wrap_angle_closed_below(float(phi)), *out
+        return (wrap_angle_closed_below(float(phi)), row[0], row[1:5], row[5:9], row[9:13],
+                row[tau_columns])
 
 
 def criterion_two(

@@ -42,7 +42,7 @@ if TYPE_CHECKING:
     from ..kinematics import Arm
 
 __all__ = ["CandidateEvaluator", "candidate_evaluator", "cache_dir", "OUTPUTS",
-           "SwivelOne", "swivel_one"]
+           "StepWorkspace", "SwivelOne", "swivel_one"]
 
 #: Values per candidate: cost, q (4), qd (4), qdd (4), tau (4).
 OUTPUTS = 17
@@ -51,7 +51,8 @@ OUTPUTS = 17
 PARAMETERS = 19
 
 _LOOP = r"""
-/* per candidate: the posture (casadi_f0: ok, q, qd, qdd), then the torques and the
+/* once: the parts of the posture that do not depend on the candidate (casadi_f3);
+   per candidate: the posture (casadi_f0: ok, q, qd, qdd), then the torques and the
    work (casadi_f2) only when the posture is inside the limits (else cost inf, tau 0) */
 int armposture_c2_many(int n, const double *wrist, const double *phi, const double *p,
                        double *out) {
@@ -59,13 +60,18 @@ int armposture_c2_many(int n, const double *wrist, const double *phi, const doub
     casadi_real *res[AP_SZ_RES];
     casadi_int iw[AP_SZ_IW + 1];
     casadi_real w[AP_SZ_W + 1];
-    double posture[13], dyn[5];
+    double posture[13], dyn[5], fixed[AP_N_FIXED + 1];
     int i, j;
+    arg[0] = wrist;
+    arg[1] = p;
+    res[0] = fixed;
+    if (casadi_f3(arg, res, iw, w, 0)) return 1;
     for (i = 0; i < n; ++i) {
         double *o = out + 17 * i;
         arg[0] = wrist;
         arg[1] = phi + i;
         arg[2] = p;
+        arg[3] = fixed;
         res[0] = posture;
         if (casadi_f0(arg, res, iw, w, 0)) return 1;
         for (j = 0; j < 12; ++j) o[1 + j] = posture[1 + j];
@@ -81,6 +87,60 @@ int armposture_c2_many(int n, const double *wrist, const double *phi, const doub
             for (j = 0; j < 4; ++j) o[13 + j] = 0.0;
         }
     }
+    return 0;
+}
+
+/* Python's float x % y for y > 0 (fmod, then into [0, y); +0 for a zero remainder) */
+static double ap_pymod(double x, double y) {
+    double m = fmod(x, y);
+    if (m != 0.0) {
+        if (m < 0.0) m += y;
+    } else {
+        m = 0.0;
+    }
+    return m;
+}
+
+/* The step's parameters (PARAMETERS) from in = wrist (3), q_prev (4), qd_prev (4),
+   tau_prev (4), phi_prev, dt: the branch of the four at phi_prev (casadi_f1) of
+   smallest squared wrapped distance to q_prev, first on ties, and its joints unwrapped
+   to within pi of q_prev. 1 (p unchanged) when a branch is not finite. */
+int armposture_c2_prepare(const double *in, double *p) {
+    const casadi_real *arg[AP_SZ_ARG];
+    casadi_real *res[AP_SZ_RES];
+    casadi_int iw[AP_SZ_IW + 1];
+    casadi_real w[AP_SZ_W + 1];
+    const double pi = 3.141592653589793, two_pi = 2.0 * 3.141592653589793;
+    const double *q_prev = in + 3;
+    double b[20], dist, d, best_d = HUGE_VAL;
+    int k, j, best = 0;
+    arg[0] = in;
+    arg[1] = in + 15;
+    res[0] = b;
+    if (casadi_f1(arg, res, iw, w, 0)) return 1;
+    for (k = 0; k < 16; ++k) {
+        if (!isfinite(b[k])) return 1;
+    }
+    for (k = 0; k < 4; ++k) {
+        dist = 0.0;
+        for (j = 0; j < 4; ++j) {
+            d = ap_pymod(b[4 * k + j] - q_prev[j] + pi, two_pi) - pi;
+            dist = j == 0 ? d * d : dist + d * d;
+        }
+        if (dist < best_d) {
+            best = k;
+            best_d = dist;
+        }
+    }
+    p[0] = 1.0 - 2.0 * (best / 2);
+    p[1] = 1.0 - 2.0 * (best % 2);
+    for (j = 0; j < 4; ++j) {
+        p[2 + j] = q_prev[j] + (ap_pymod(b[4 * best + j] - q_prev[j] + pi, two_pi) - pi);
+        p[6 + j] = q_prev[j];
+        p[10 + j] = in[7 + j];
+        p[14 + j] = in[11 + j];
+    }
+    p[18] = in[16];
     return 0;
 }
 
@@ -103,13 +163,16 @@ def cache_dir() -> Path:
     return Path(env) if env else Path.home() / ".cache" / "armposture"
 
 
-def _expressions(arm: Arm, joints, locked_wrist) -> tuple[Any, Any, Any]:
-    """The per-candidate posture, the four-branch and the per-candidate dynamics functions.
+def _expressions(arm: Arm, joints, locked_wrist) -> tuple[Any, Any, Any, Any]:
+    """The per-candidate posture, the four-branch, the dynamics and the set-up functions.
 
     The candidate is split in two so that the C skips the torques of postures outside
-    the limits: ``posture (wrist, phi, p) -> [ok, q (4), qd (4), qdd (4)]`` and
+    the limits: ``posture (wrist, phi, p, fixed) -> [ok, q (4), qd (4), qdd (4)]`` and
     ``dynamics ([q, qd, qdd] (12), p) -> [cost, tau (4)]`` (the cost before the
-    limit mask; the C sets inf outside the limits).
+    limit mask; the C sets inf outside the limits). ``setup (wrist, p) -> fixed`` is
+    the part of the posture that does not depend on the candidate's swivel angle
+    (the wrist's frame, the elbow angle and its sine and cosine, the branch choices),
+    evaluated once per call of the C loop.
     """
     import casadi as ca
 
@@ -149,7 +212,13 @@ def _expressions(arm: Arm, joints, locked_wrist) -> tuple[Any, Any, Any]:
     qv = ca.vertcat(*qv)
     qd = (qv - q_prev) / dt
     qdd = (qd - qd_prev) / dt
-    posture = ca.Function("candidate_posture", [wv, phi, p], [ca.vertcat(ok, qv, qd, qdd)])
+    # the parts that depend on the wrist and the parameters only, computed once per
+    # evaluation (casadi's extract_parametric: the same operations on the same values)
+    body, fixed_sym, fixed_expr = ca.extract_parametric(ca.vertcat(ok, qv, qd, qdd),
+                                                        ca.vertcat(wv, p))
+    fixed = ca.vertcat(*fixed_sym)
+    setup = ca.Function("candidate_setup", [wv, p], [ca.vertcat(*fixed_expr)])
+    posture = ca.Function("candidate_posture", [wv, phi, p, fixed], [body])
     state = ca.SX.sym("state", 12)  # q, qd, qdd: the posture's outputs
     q_s, qd_s, qdd_s = state[0:4], state[4:8], state[8:12]
     model = arm.model
@@ -171,22 +240,23 @@ def _expressions(arm: Arm, joints, locked_wrist) -> tuple[Any, Any, Any]:
                           0.5 * (adq - h) * t1 - 0.5 * h * t0)
         cost = cost + ca.fabs(work)
     dynamics = ca.Function("candidate_dynamics", [state, p], [ca.vertcat(cost, tau)])
-    return posture, branches, dynamics
+    return posture, branches, dynamics, setup
 
 
-def _source(posture: Any, branches: Any, dynamics: Any) -> str:
+def _source(posture: Any, branches: Any, dynamics: Any, setup: Any) -> str:
     import casadi as ca
 
     from .export_c import strip_exported_api
 
     cg = ca.CodeGenerator("armposture_c2.c", {"with_header": False, "casadi_int": "int"})
-    fns = (posture, branches, dynamics)  # casadi_f0, casadi_f1, casadi_f2
+    fns = (posture, branches, dynamics, setup)  # casadi_f0 .. casadi_f3
     for f in fns:
         cg.add(f)
     sizes = "".join(
         f"#define {k} {max(int(getattr(f, a)()) for f in fns)}\n"
         for k, a in (("AP_SZ_ARG", "sz_arg"), ("AP_SZ_RES", "sz_res"), ("AP_SZ_IW", "sz_iw"),
                      ("AP_SZ_W", "sz_w")))
+    sizes += f"#define AP_N_FIXED {int(setup.numel_out(0))}\n"
     return "#include <math.h>\n" + sizes + strip_exported_api(cg.dump()) + _LOOP
 
 
@@ -204,6 +274,8 @@ class CandidateEvaluator:
         lib.armposture_c2_many.restype = ctypes.c_int
         lib.armposture_c2_branches.argtypes = [vp, ctypes.c_double, vp]
         lib.armposture_c2_branches.restype = ctypes.c_int
+        lib.armposture_c2_prepare.argtypes = [vp, vp]
+        lib.armposture_c2_prepare.restype = ctypes.c_int
         self._lib = lib
         self._many = lib.armposture_c2_many
         self._branches = lib.armposture_c2_branches
@@ -248,6 +320,10 @@ class CandidateEvaluator:
             self._many(n, self._w_at, self._phi_at, self._p_at, self._out_at)
             return self._out[:n].copy()
 
+    def workspace(self, capacity: int) -> StepWorkspace:
+        """Buffers of one caller for :class:`StepWorkspace` (``capacity`` candidates)."""
+        return StepWorkspace(self._lib, capacity)
+
     def branches(self, wrist: np.ndarray, swivel: float) -> tuple[np.ndarray, np.ndarray]:
         """Joints 1-4 of the four IK branches ``(4, 4)`` and their within-limit flags ``(4,)``."""
         with self._lock:
@@ -255,6 +331,63 @@ class CandidateEvaluator:
             self._branches(self._w_at, float(swivel), self._b_at)
             out = self._b.copy()
         return out[:16].reshape(4, 4), out[16:] > 0.5
+
+
+class StepWorkspace:
+    """One caller's buffers for the compiled kernel: a whole greedy step without copies.
+
+    :attr:`inputs` holds the step's ``wrist (3), q_prev (4), qd_prev (4), tau_prev
+    (4, by joint), phi_prev, dt`` [m, rad, rad/s, N m, rad, s]; :meth:`prepare` turns
+    them into the parameters of the branch continuous with ``q_prev`` (in C: the four
+    branches at ``phi_prev``, the nearest by squared wrapped distance, first on ties).
+    The candidates of one evaluation are written into :meth:`slot` and evaluated by
+    :meth:`run` into the rows of :attr:`out` at the same place, so that the several
+    evaluations of one step keep their results side by side. The addresses are taken
+    once. Not for sharing between threads (the caller holds its own lock).
+
+    Args:
+        library: the loaded library of a :class:`CandidateEvaluator`.
+        capacity: candidates of one step (grown on demand).
+    """
+
+    def __init__(self, library: ctypes.CDLL, capacity: int) -> None:
+        self._many = library.armposture_c2_many
+        self._prepare = library.armposture_c2_prepare
+        self.inputs = np.zeros(17)
+        self.params = np.zeros(PARAMETERS)
+        self._in_at = self.inputs.ctypes.data
+        self._p_at = self.params.ctypes.data
+        self.phi = np.zeros(0)
+        self.out = np.zeros((0, OUTPUTS))
+        self._grow(capacity)
+
+    def _grow(self, n: int) -> None:
+        phi, out = np.zeros(n), np.zeros((n, OUTPUTS))
+        phi[: self.phi.size] = self.phi
+        out[: self.out.shape[0]] = self.out
+        self.phi, self.out = phi, out
+        self._phi_at = phi.ctypes.data
+        self._out_at = out.ctypes.data
+
+    def prepare(self) -> bool:
+        """The parameters from :attr:`inputs`; False when a branch is not finite."""
+        return self._prepare(self._in_at, self._p_at) == 0
+
+    def slot(self, start: int, n: int) -> np.ndarray:
+        """The candidates ``phi[start:start + n]`` (a view to write into), grown if needed."""
+        if start + n > self.phi.size:
+            self._grow(2 * (start + n))
+        return self.phi[start:start + n]
+
+    def run(self, start: int, n: int) -> np.ndarray:
+        """Evaluate the candidates of :meth:`slot` ``(start, n)``: rows ``out[start:start + n]``.
+
+        Each row is cost (inf outside the limits), q (4), qd (4), qdd (4), tau (4)
+        (:data:`OUTPUTS`); a view, valid until the slot is evaluated again.
+        """
+        self._many(n, self._in_at, self._phi_at + 8 * start, self._p_at,
+                   self._out_at + 8 * OUTPUTS * start)
+        return self.out[start:start + n]
 
 
 def _compile(source: str, target: Path) -> bool:
