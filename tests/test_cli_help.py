@@ -14,8 +14,6 @@ from armposture.cli import SUBCOMMANDS, build_parser, cli_message, plain_text
 from armposture.exceptions import JointLimitError, UnreachableError
 
 COMMANDS = [name.replace("_", "-") for name in SUBCOMMANDS]
-# subcommands whose help has no examples yet (their modules belong to other work)
-WITHOUT_EXAMPLES = {"swivel", "humans"}
 
 
 def help_of(command: str) -> str:
@@ -32,7 +30,7 @@ def test_help_has_no_markup_or_implementation_notes(command):
         assert bad not in text, f"{command} --help shows {bad!r}"
 
 
-@pytest.mark.parametrize("command", [c for c in COMMANDS if c not in WITHOUT_EXAMPLES])
+@pytest.mark.parametrize("command", COMMANDS)
 def test_help_shows_examples_that_name_the_command(command):
     text = help_of(command)
     assert "examples:" in text
@@ -40,9 +38,10 @@ def test_help_shows_examples_that_name_the_command(command):
     assert re.search(rf"^\s+armposture {command}\b", examples, re.M), examples
 
 
-def test_every_option_of_view_has_help():
-    sub = build_parser()._subparsers._group_actions[0].choices["view"]
-    missing = [a.option_strings for a in sub._actions if a.option_strings and not a.help]
+@pytest.mark.parametrize("command", COMMANDS)
+def test_every_option_and_argument_has_help(command):
+    sub = build_parser()._subparsers._group_actions[0].choices[command]
+    missing = [a.option_strings or a.dest for a in sub._actions if not a.help]
     assert not missing, missing
 
 
@@ -59,7 +58,8 @@ def test_a_python_keyword_remedy_becomes_the_flag():
                           "'nearest' gives the nearest feasible one); or pass limits='ignore'")
     message = cli_message(exc, parser)
     assert "--on-infeasible raise" in message
-    assert "limits='ignore'" in message   # no such flag: left as it is
+    # no flag sets limits: the Python-only remedy is left out, not printed
+    assert "limits=" not in message and message.endswith("nearest feasible one)")
 
 
 def test_the_sample_an_error_carries_becomes_the_one_based_data_row():

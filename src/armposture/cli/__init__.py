@@ -70,14 +70,22 @@ def plain_text(text: str | None) -> str | None:
 
 
 _KWARG = re.compile(r"""\b([a-z_]+)\s*=\s*['"]([\w-]+)['"]""")
+#: "or pass limits='ignore'" (a keyword of the Python API that no flag sets)
+_PYTHON_REMEDY = re.compile(r"""[,;]?\s*(?:or )?pass [a-z_]+\s*=\s*['"][\w-]+['"]""")
+#: "(see Arm.feasible_swivel, Arm.nearest_feasible)" (the Python API)
+_API_REFERENCE = re.compile(r"\s*\(see (?:[A-Za-z_]+\.[a-z_]+(?:, )?)+\)")
 
 
 def cli_message(exc: BaseException, parser: argparse.ArgumentParser | None = None) -> str:
     """The one-line error of the command line for a library error.
 
     * A Python keyword remedy (``on_infeasible='nearest'``) is given as the flag of the
-      subcommand that sets it (``--on-infeasible nearest``) when there is one; a
-      parameter-file key that a flag sets (``filter.window_s``) names that flag.
+      subcommand that sets it (``--on-infeasible nearest``) when there is one, or as
+      the flag an option declares for it (its ``remedy_for``: ``limits='ignore'`` ->
+      ``--on-infeasible nearest``); "pass x='y'" remedies that no flag sets and
+      references to the Python API ("(see Arm.nearest_feasible)") are left out. A
+      parameter-file key that a flag sets (``filter.window_s``, the option's
+      ``config_key``) names that flag.
     * A 0-based sample index that the error carries (``exc.index``) and names in its
       text (``sample 43``, ``index (43,)``) becomes the 1-based data row of the input
       (``data row 44``: the spreadsheet row below the header).
@@ -99,7 +107,13 @@ def cli_message(exc: BaseException, parser: argparse.ArgumentParser | None = Non
         option = "--" + match.group(1).replace("_", "-")
         return f"{option} {match.group(2)}" if option in flags else match.group(0)
 
+    for action in parser._actions if parser is not None else ():
+        for remedy, replacement in getattr(action, "remedy_for", {}).items():
+            message = message.replace(remedy, replacement)
     message = _KWARG.sub(flag, message)
+    # what is left of the library's Python-only remedies: no flag sets them
+    message = _PYTHON_REMEDY.sub("", message)
+    message = _API_REFERENCE.sub("", message)
     for key, option in keys.items():
         message = re.sub(rf"(?<![\w.-]){re.escape(key)}\b",
                          f"{option} (the key {key} of the package's parameter file)", message)
@@ -131,6 +145,8 @@ def unit_hint(exc: BaseException) -> str:
                 if lower <= value / factor <= upper]
         if not fits and value <= 100 * upper:
             return ""
+        # both may fit: the one that puts the wrist where it usually is, at 0.7 of the reach
+        fits.sort(key=lambda fu: abs(math.log(value / fu[0] / (0.7 * upper))))
         factor, unit = fits[0] if fits else (1000, "millimetres")
         return (f" Hint: that is about {value / upper:.0f} times the arm's reach; are the "
                 f"positions in {unit}? The command line reads metres: divide them by "

@@ -60,13 +60,28 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--recording", nargs="+", metavar="FILE", default=None,
                    help="marker recordings (C3D, TRC or CSV) to analyse instead of the "
                         "simulation; '-' reads one from standard input")
-    p.add_argument("--markers", default=None, metavar="PRESET",
-                   help="marker map preset for the recordings, e.g. pyomeca_box_lifting, "
-                        "kineticstoolkit_wheelchair (default: guessed from the marker "
-                        "names; an unknown name lists the presets)")
+    markers = p.add_argument(
+        "--markers", default=None, metavar="PRESET",
+        help="marker map preset for the recordings, e.g. pyomeca_box_lifting, "
+             "kineticstoolkit_wheelchair (default: guessed from the marker names; an "
+             "unknown name lists the presets)")
+    markers.remedy_for = {"; pass one of ": "; give --markers, one of "}  # type: ignore[attr-defined]
     p.add_argument("--static", default=None, metavar="FILE",
                    help="static trial for trunk calibration (wheelchair marker set; "
                         "'-': standard input, if --recording does not read it)")
+    units = p.add_argument(
+        "--units", choices=("mm", "m"), default=None,
+        help="recordings: the unit of the marker positions, for a file that does not say "
+             "(default: the file's own, e.g. POINT:UNITS of a C3D or a '# units: mm' line)")
+    units.remedy_for = {"or pass units='mm' / units='m'": "or give --units mm or --units m",  # type: ignore[attr-defined]
+                        "pass units='mm' or units='m'": "give --units mm or --units m",
+                        "pass units='mm' or 'm'": "give --units mm or --units m"}
+    frame_rate = p.add_argument(
+        "--frame-rate", type=float, default=None, metavar="HZ",
+        help="CSV recordings: the sampling rate [Hz], for a file without a time column (or "
+             "to ignore it)")
+    frame_rate.remedy_for = {"pass rate=... [Hz]": "give --frame-rate HZ",  # type: ignore[attr-defined]
+                             "pass rate=...": "give --frame-rate HZ"}
     p.add_argument("--no-criterion-two", action="store_true",
                    help="skip Criterion II (slow: about a millisecond per sample)")
     p.add_argument("--subject", choices=("soechting_flanders", "criterion_one"),
@@ -145,6 +160,7 @@ def _run_recordings(args: argparse.Namespace, out) -> int:
                     result = analyse_recording_file(
                         readable, build / name, preset=args.markers, quick=args.quick,
                         criterion_two=not args.no_criterion_two, static=static,
+                        read_options=_read_options(args, readable, static),
                     )
                 texts.append(result.text())
     for text in texts:
@@ -153,3 +169,26 @@ def _run_recordings(args: argparse.Namespace, out) -> int:
                         f"{' (first 200 frames, quick)' if args.quick else ''}; outputs in "
                         + ", ".join(str(out / name) for name in names))
     return 0
+
+
+def _read_options(args: argparse.Namespace, path: str, static: str | None) -> dict:
+    """The reader options of ``--units`` and ``--frame-rate`` for this recording.
+
+    Raises:
+        InputError: ``--frame-rate`` with a C3D or TRC file (they carry their rate).
+    """
+    from pathlib import Path
+
+    from ..exceptions import InputError
+
+    options: dict = {}
+    if args.units is not None:
+        options["units"] = args.units
+    if args.frame_rate is not None:
+        files = [path] + ([static] if static is not None else [])
+        if any(Path(f).suffix.lower() != ".csv" for f in files):
+            raise InputError("--frame-rate applies to CSV recordings only (a C3D or TRC file "
+                             "carries its own rate); leave it out for this file.",
+                             argument="frame_rate")
+        options["rate"] = args.frame_rate
+    return options

@@ -82,10 +82,13 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
         help="Criterion II: the Savitzky-Golay smoothing window of the wrist [s] "
              "(default: criteria/criterion_two.toml, 0.11 s)")
     window.config_key = "filter.window_s"  # type: ignore[attr-defined]
-    p.add_argument("--on-infeasible", choices=("nearest", "raise"), default="nearest",
-                   help="a swivel angle with no posture inside the joint limits: the exact "
-                        "nearest feasible angle (column 'moved', counted on stderr), or an "
-                        "error (nearest)")
+    infeasible = p.add_argument(
+        "--on-infeasible", choices=("nearest", "raise"), default="nearest",
+        help="a swivel angle with no posture inside the joint limits: the exact nearest "
+             "feasible angle (column 'moved', counted on stderr), or an error (nearest)")
+    # the library's remedy for a posture outside the limits, on the command line
+    infeasible.remedy_for = {  # type: ignore[attr-defined]
+        "pass limits='ignore'": "give --on-infeasible nearest (the nearest feasible angle)"}
     p.add_argument("--on-unreachable", choices=("raise", "nearest"), default="raise",
                    help="a wrist out of reach: an error, or the nearest reachable wrist "
                         "(column 'wrist_moved', counted on stderr) (raise)")

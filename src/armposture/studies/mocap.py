@@ -35,8 +35,14 @@ RECORDING_READERS: dict[str, tuple[str, str]] = {
 }
 
 
-def read_recording(path: str | os.PathLike[str], *, what: str = "recording") -> Recording:
+def read_recording(path: str | os.PathLike[str], *, what: str = "recording",
+                   **options: Any) -> Recording:
     """Read a C3D, TRC or marker-CSV file by its suffix.
+
+    Args:
+        path: the file.
+        what: how errors name it.
+        **options: passed to the reader (``units``; ``rate`` [Hz] for a CSV).
 
     Raises:
         InputError: the suffix is none of :data:`RECORDING_READERS`.
@@ -49,7 +55,7 @@ def read_recording(path: str | os.PathLike[str], *, what: str = "recording") -> 
         raise InputError(f"unknown {what} type {suffix!r} ({path}); use .c3d, .trc or .csv",
                          argument=what)
     module, name = RECORDING_READERS[suffix]
-    return getattr(importlib.import_module(module), name)(path)
+    return getattr(importlib.import_module(module), name)(path, **options)
 
 
 def write_analysis(analysis: RecordingAnalysis,
@@ -104,6 +110,7 @@ def analyse_recording_file(path: str | os.PathLike[str], out_dir: str | os.PathL
                            preset: str | None = None, quick: bool = False,
                            criterion_two: bool = True,
                            static: str | os.PathLike[str] | None = None,
+                           read_options: dict[str, Any] | None = None,
                            **options: Any) -> RecordingAnalysis:
     """Read a C3D, TRC or CSV file, analyse it and write the outputs to ``out_dir``.
 
@@ -114,13 +121,15 @@ def analyse_recording_file(path: str | os.PathLike[str], out_dir: str | os.PathL
         quick: only the first 200 frames.
         criterion_two: run Criterion II.
         static: an optional static-trial file (same formats) for trunk calibration.
+        read_options: passed to the readers of both files (:func:`read_recording`).
         **options: passed to :func:`~armposture.mocap.analysis.analyse_recording`.
 
     Returns:
         The analysis.
     """
-    rec = read_recording(path)
-    static_rec = read_recording(static, what="static trial") if static is not None else None
+    rec = read_recording(path, **(read_options or {}))
+    static_rec = (read_recording(static, what="static trial", **(read_options or {}))
+                  if static is not None else None)
     result = analyse_recording(rec, preset, criterion_two=criterion_two,
                                max_frames=200 if quick else None, static=static_rec, **options)
     write_analysis(result, out_dir)
