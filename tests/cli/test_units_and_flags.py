@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import re
 
 import pytest
 
@@ -109,3 +110,21 @@ def test_a_python_only_remedy_of_the_library_is_printed_as_the_flag(tmp_path, ca
                             "180", "--on-infeasible", "raise", "-o", str(tmp_path / "o.csv")])
     assert "data row 1" in err and "--on-infeasible nearest" in err, err
     assert "limits=" not in err and "Arm." not in err, err
+
+
+@pytest.mark.parametrize("argv, flag", [
+    (["urdf", "--mass", "-5", "-o", "{tmp}/a.urdf"], "--mass must be > 0"),
+    (["urdf", "--upper-arm", "300", "-o", "{tmp}/a.urdf"], "--upper-arm 300.0 m is outside"),
+    (["urdf", "--height", "175", "-o", "{tmp}/a.urdf"], "--height 175.0 m is outside"),
+    (["export-c", "--height", "0", "-o", "{tmp}/fw"], "--height must be > 0"),
+    (["swivel", "{tmp}/in.csv", "--mass", "0", "-o", "{tmp}/o.csv"], "--mass must be > 0"),
+    (["swivel", "{tmp}/in.csv", "--criterion", "combined", "--weight", "2", "-o", "{tmp}/o.csv"],
+     "--weight must be in [0, 1]"),
+])
+def test_a_bad_option_value_is_named_by_its_flag(argv, flag, tmp_path, capsys):
+    t, w = reach()
+    wrist_csv(tmp_path / "in.csv", t, w)
+    err = error_of(capsys, [a.replace("{tmp}", str(tmp_path)) for a in argv])
+    # the library's own argument names, not preceded by the flag's dashes
+    assert not re.search(r"(?<!-)\b(?:body_mass|upper_arm_length|height =|weight must)", err), err
+    assert flag in err, err

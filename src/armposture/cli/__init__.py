@@ -41,6 +41,12 @@ def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="armposture",
         description="Swivel-angle redundancy resolution of the human arm for the EXO-UL7.",
+        epilog="Every command: positions in metres in the arm's base frame (origin at the "
+               "shoulder centre, x right, y forward, z up), angles in degrees where typed; "
+               "'-' is standard input or output wherever one file is read or written; "
+               "errors name the input's data row (1 = the first row below the header) and "
+               "the flag that fixes them; a one-line summary on standard error on "
+               "success. 'armposture COMMAND --help' for each.",
     )
     parser.add_argument("--version", action="version", version=f"armposture {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
@@ -70,6 +76,11 @@ def plain_text(text: str | None) -> str | None:
 
 
 _KWARG = re.compile(r"""\b([a-z_]+)\s*=\s*['"]([\w-]+)['"]""")
+#: "body_mass must be > 0 kg", "height = 175.0 m is outside ...": the argument named first
+_LEADING_NAME = re.compile(r"([a-z][a-z_]*)( = | must | is )")
+#: library argument names whose flag is not the name itself
+_LIBRARY_NAMES = {"body_mass": "mass", "upper_arm_length": "upper_arm",
+                  "forearm_length": "forearm"}
 #: "or pass limits='ignore'" (a keyword of the Python API that no flag sets)
 _PYTHON_REMEDY = re.compile(r"""[,;]?\s*(?:or )?pass [a-z_]+\s*=\s*['"][\w-]+['"]""")
 #: "(see Arm.feasible_swivel, Arm.nearest_feasible)" (the Python API)
@@ -85,7 +96,8 @@ def cli_message(exc: BaseException, parser: argparse.ArgumentParser | None = Non
       ``--on-infeasible nearest``); "pass x='y'" remedies that no flag sets and
       references to the Python API ("(see Arm.nearest_feasible)") are left out. A
       parameter-file key that a flag sets (``filter.window_s``, the option's
-      ``config_key``) names that flag.
+      ``config_key``) names that flag, and so does a message that starts with the
+      library's argument name (``body_mass must be > 0`` -> ``--mass must be > 0``).
     * A 0-based sample index that the error carries (``exc.index``) and names in its
       text (``sample 43``, ``index (43,)``) becomes the 1-based data row of the input
       (``data row 44``: the spreadsheet row below the header).
@@ -111,6 +123,13 @@ def cli_message(exc: BaseException, parser: argparse.ArgumentParser | None = Non
         for remedy, replacement in getattr(action, "remedy_for", {}).items():
             message = message.replace(remedy, replacement)
     message = _KWARG.sub(flag, message)
+    # the message starts with the library's argument name: the flag that sets it
+    named = _LEADING_NAME.match(message)
+    if named:
+        option = "--" + _LIBRARY_NAMES.get(named.group(1), named.group(1)).replace("_", "-")
+        if option in flags:
+            message = option + (" " if named.group(2) == " = " else named.group(2)) + \
+                message[named.end():]
     # what is left of the library's Python-only remedies: no flag sets them
     message = _PYTHON_REMEDY.sub("", message)
     message = _API_REFERENCE.sub("", message)
