@@ -41,8 +41,8 @@ lengths, consistency) and swivel.png.
 Prints the statistics, then a one-line summary on standard error."""
 
 EXAMPLES = """\
-armposture reaching -o out/reaching --quick          # simulated, about a minute
-armposture reaching -o out/reaching                  # 5 subjects x 280 trials (~10 min)
+armposture reaching -o out/reaching --quick          # simulated, 2 subjects at 25 Hz
+armposture reaching -o out/reaching                  # 5 subjects x 280 trials at 200 Hz
 armposture reaching -o out/box --recording markers_analogs.c3d --markers pyomeca_box_lifting
 armposture reaching -o out/box --recording - --markers pyomeca_box_lifting < trial.c3d"""
 

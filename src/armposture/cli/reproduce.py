@@ -19,8 +19,8 @@ Prints the status of each study and the report's path, then a one-line summary o
 standard error. Exit code 1 when a study failed (the report still says why)."""
 
 EXAMPLES = """\
-armposture reproduce --quick -o report  # every study small (a few minutes on 2 cores)
-armposture reproduce -o report          # default size
+armposture reproduce --quick -o report  # every study small
+armposture reproduce -o report          # default size (about 5 minutes on 2 cores)
 armposture reproduce --only drawing,wrist -o report"""
 
 
@@ -32,7 +32,8 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("-o", "--out", default="report", metavar="DIR", type=folder,
                    help="report folder (default: ./report; a folder, so not '-')")
     p.add_argument("--quick", action="store_true",
-                   help="run every study small (numbers marked noisy where they are)")
+                   help="run every study small (fewer subjects, draws and seeds, lower "
+                        "rates: its numbers are less precise than the default run's)")
     p.add_argument("--only", default=None, metavar="KEYS",
                    help="comma-separated studies to run: reaching, criteria, drawing, wrist, "
                         "humans (default: all)")
