@@ -269,7 +269,7 @@ def test_cli_bad_mass_is_a_one_line_error(tmp_path, capsys):
     out = tmp_path / "x.urdf"
     assert main(["urdf", "--mass", "-5", "-o", str(out)]) == 2
     err = capsys.readouterr().err
-    assert "body_mass" in err and "-5" in err
+    assert "--mass must be > 0" in err and "-5" in err  # the flag, not the Python name
     assert not out.exists()
 
 
