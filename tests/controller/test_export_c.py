@@ -155,3 +155,32 @@ def test_readme_c_example_compiles_and_runs(tmp_path):
                                          example[0]).group(1).split(",")]
     expected = _python_estimate(arm, np.array(wrist), arm.shoulder + mouth_target(1.75))
     assert abs(float(swivel) - expected[1]) < 1e-6  # printed with %.6f
+
+
+def test_skipping_roots_without_a_possible_posture_changes_no_answer(tmp_path):
+    """The driver skips the boundary roots where no branch can be inside the limits
+    (a joint outside at Criterion I's angle with no root of its own on the way). Built
+    with AP_PRUNE=0 it evaluates a posture at every root: the answers must be the same
+    bits, on 20,000 wrists of which about a tenth are moved."""
+    from armposture.cli import main
+
+    assert main(["export-c", "-o", str(tmp_path)]) == 0
+    (tmp_path / "main.c").write_text(DRIVER)
+    exes = []
+    for prune in ("1", "0"):
+        exe = tmp_path / f"main{prune}"
+        subprocess.run([CC, "-O2", "-std=c99", f"-DAP_PRUNE={prune}", "-o", str(exe),
+                        str(tmp_path / "main.c"), str(tmp_path / "armposture_swivel.c"),
+                        "-lm"], check=True, capture_output=True, text=True)
+        exes.append(exe)
+    arm = armposture.load_exo_ul7("right")
+    rng = np.random.default_rng(23)
+    reach = arm.upper_arm_length + arm.forearm_length
+    wrists = arm.shoulder + rng.uniform(-1.0, 1.0, (20_000, 3)) * reach
+    text = "\n".join(" ".join(repr(float(v)) for v in w) for w in wrists)
+    pruned, full = (subprocess.run([str(e)], input=text, capture_output=True, text=True,
+                                   check=True).stdout.splitlines() for e in exes)
+    assert len(pruned) == len(wrists)
+    assert pruned == full
+    moved = sum(line.split()[0] == "1" for line in full)
+    assert moved > 1500, moved

@@ -32,7 +32,13 @@ the limits, the C evaluates the inverse kinematics at every root, nearest first 
 the circle, and returns the first one with a posture inside the limits: an end of a
 feasible interval, so the nearest feasible angle (a feasible set that touches the
 limits at one isolated point is the only difference from
-:meth:`SwivelSet.nearest`, which drops such points).
+:meth:`SwivelSet.nearest`, which drops such points). A root needs no posture when
+no branch can be inside the limits there: a joint outside its limits at Criterion
+I's angle stays outside until a root of its own equations (or a gimbal lock) is
+crossed, so a branch whose outside joints have no such root between the angle and
+the root (1e-3 rad of margin beyond it) is outside there too. The parts of the
+postures that do not depend on the swivel angle are evaluated once per wrist, and
+the roots only of the equations that have roots.
 
 The only hand-written C is the driver (reach check, the loop over the roots, the
 branch choice); it uses ``math.h`` only, no allocation, no global state.
@@ -146,12 +152,12 @@ def criterion_one_angle(xp: Any, c: dict[str, Any], mouth: np.ndarray, w: Any, e
     return cf.phi, f.d, f.u_norm, xp.sqrt(cf.fu * cf.fu + cf.fv * cf.fv)
 
 
-def boundary_roots(xp: Any, c: dict[str, Any], w: Any):
-    """Candidate ends of the feasible swivel set: ``(roots, valid)``, lists of expressions.
+def boundary_equations(xp: Any, c: dict[str, Any], w: Any) -> list[list[Any]]:
+    """The equations ``A cos(phi) + B sin(phi) + C = 0`` bounding the feasible swivel set.
 
-    The roots of ``A cos(phi) + B sin(phi) + C = 0`` for every shoulder joint at
-    each finite limit and the gimbal locks ``a . R c = +-1``, for both elbow roots
-    (:mod:`armposture.kinematics.feasible`). ``valid`` is 1 where the root exists.
+    One ``[A, B, C]`` per shoulder joint at each finite limit and per gimbal lock
+    ``a . R c = +-1``, for the elbow root + then the elbow root - (the same number
+    each; :mod:`armposture.kinematics.feasible`).
     """
     ch = c["chain"]
     ws = K.wrist_setup(xp, ch, c["reference"], w[0], w[1], w[2])
@@ -196,8 +202,36 @@ def boundary_roots(xp: Any, c: dict[str, Any], w: Any):
                     eqs.append([-ra_b[i] * cl + ra_cxb[i] * sl for i in range(3)])
         eqs.append([rc_a[0], rc_a[1], rc_a[2] - 1.0])
         eqs.append([rc_a[0], rc_a[1], rc_a[2] + 1.0])
+    return eqs
+
+
+def boundary_labels(c: dict[str, Any]) -> list[int]:
+    """The joints whose limit each equation of :func:`boundary_equations` puts at a root.
+
+    A bit mask per equation (both elbow roots, in that order): ``1 << j`` for
+    shoulder joint ``j`` (0-based) at a limit, ``0b111`` for a gimbal lock (the
+    shoulder's branches may trade places there).
+    """
+    labels = []
+    for _ in (1.0, -1.0):
+        for j in range(3):
+            if float(c["hi"][j]) - float(c["lo"][j]) >= TWO_PI:
+                continue
+            labels += [1 << j, 1 << j]  # at lo, at hi
+        labels += [0b111, 0b111]
+    return labels
+
+
+def boundary_roots(xp: Any, c: dict[str, Any], w: Any):
+    """Candidate ends of the feasible swivel set: ``(roots, valid)``, lists of expressions.
+
+    The two roots ``atan2(B, A) +- acos(-C / rho)`` of each equation of
+    :func:`boundary_equations` (``rho = sqrt(A^2 + B^2)``); ``valid`` is 1 where
+    they exist. The exported C's driver evaluates these same formulas, only for the
+    equations with roots (``ap_roots``).
+    """
     roots, valid = [], []
-    for A, B, C in eqs:
+    for A, B, C in boundary_equations(xp, c, w):
         rho = xp.sqrt(A * A + B * B)
         ok = (rho > 1e-15) * (C * C <= rho * rho)
         base = xp.atan2(B, A)
@@ -219,7 +253,17 @@ class SwivelExpressions:
             cost (2), stretch (1), gamma2 (2)]``: the entries of ``branches`` of that
             elbow root (the C evaluates these).
         roots_elbow: per elbow root (+, -), ``wrist (3) -> [roots (R/2), valid (R/2)]``:
-            the halves of ``roots`` (the C evaluates these).
+            the halves of ``roots``.
+        setup_elbow: per elbow root, ``wrist (3) -> fixed``: the part of
+            ``branches_elbow`` that does not depend on the swivel angle (the wrist's
+            frame, the elbow angle, its sine and cosine; casadi's
+            ``extract_parametric``), evaluated once per wrist by the C.
+        posture_elbow: per elbow root, ``(wrist (3), phi, fixed) -> `` the outputs of
+            ``branches_elbow`` (the same operations on the same values; the C
+            evaluates these at Criterion I's angle and at the boundary roots).
+        equations_elbow: per elbow root, ``wrist (3) -> [A, B, C] x R/4`` of
+            :func:`boundary_equations`; the C computes the roots of ``roots_elbow``
+            from them, only for the equations that have roots.
         constants: the arm's constants (:func:`arm_constants`) and the mouth.
 
     Args:
@@ -270,6 +314,20 @@ class SwivelExpressions:
             ca.Function(f"armposture_internal_roots_{name}", [wv], [ca.vertcat(
                 *roots[e * half:(e + 1) * half], *valid[e * half:(e + 1) * half])])
             for e, name in enumerate(("plus", "minus")))
+        setups, postures = [], []
+        for f, name in zip(self.branches_elbow, ("plus", "minus"), strict=True):
+            body, fixed_sym, fixed_expr = ca.extract_parametric(f(wv, p), wv)
+            fixed = ca.vertcat(*fixed_sym)
+            setups.append(ca.Function(f"armposture_internal_setup_{name}", [wv],
+                                      [ca.vertcat(*fixed_expr)]))
+            postures.append(ca.Function(f"armposture_internal_posture_{name}",
+                                        [wv, p, fixed], [body]))
+        self.setup_elbow, self.posture_elbow = tuple(setups), tuple(postures)
+        eqs = boundary_equations(xp, c, w)
+        self.equations_elbow = tuple(
+            ca.Function(f"armposture_internal_equations_{name}", [wv], [ca.vertcat(
+                *[v for eq in eqs[e * len(eqs) // 2:(e + 1) * len(eqs) // 2] for v in eq])])
+            for e, name in enumerate(("plus", "minus")))
 
 
 def _c_array(values: Any) -> str:
@@ -279,6 +337,21 @@ def _c_array(values: Any) -> str:
 _DRIVER = r"""
 /* ---- hand-written driver (armposture.criteria.export_c) ---- */
 #define AP_NR {n_roots}
+#define AP_NE {n_equations}
+#define AP_NF {n_fixed}
+/* roots nearer to the angle than this beyond a candidate root count as crossed
+   before it (a joint can enter its limits, within their tolerance, slightly before
+   its own root) [rad] */
+#define AP_CROSS_MARGIN 1e-3
+/* 0: a posture at every root (the same answers, slower; for testing) */
+#ifndef AP_PRUNE
+#define AP_PRUNE 1
+#endif
+/* the shoulder joints whose limit each root (two per equation) lies on: 1 << j, or
+   all three for a gimbal lock */
+static const unsigned char ap_label[AP_NR] = {{{labels}}};
+static const double ap_q_lo[4] = {{{q_lo}}};
+static const double ap_q_hi[4] = {{{q_hi}}};
 static const double ap_reach_lo = {reach_lo};
 static const double ap_reach_hi = {reach_hi};
 static const double ap_shoulder[3] = {{{shoulder}}};
@@ -302,32 +375,44 @@ static double ap_wrap(double x) {{
 }}
 
 static int ap_call(int (*f)(const casadi_real**, casadi_real**, casadi_int*, casadi_real*, int),
-                   const double *in0, const double *in1, double *out) {{
+                   const double *in0, const double *in1, const double *in2, double *out) {{
     const casadi_real *arg[AP_SZ_ARG];
     casadi_real *res[AP_SZ_RES];
     casadi_int iw[AP_SZ_IW + 1];
     casadi_real w[AP_SZ_W + 1];
     arg[0] = in0;
     arg[1] = in1;
+    arg[2] = in2;
     res[0] = out;
     return f(arg, res, iw, w, 0);
 }}
 
 /* the default branch at phi (the closest to the middle of the joint ranges among those
    inside the limits) over the elbow roots with elbow_ok set (the others are outside
-   their limits whatever the swivel angle): 1 and its joints, 0 if no branch is inside
-   the limits, -3 if the arm is stretched (rotation about the arm undetermined) */
+   their limits whatever the swivel angle), from their swivel-independent parts fixed:
+   1 and its joints, 0 if no branch is inside the limits, -3 if the arm is stretched
+   (rotation about the arm undetermined) */
 static int ap_posture_elbows(const double wrist[3], double phi, double q[4],
-                             const int elbow_ok[2]) {{
+                             const int elbow_ok[2], const double fixed[2][AP_NF],
+                             int outside[2][2]) {{
     double out[15];
     int e, s, j, best = -1;
     double best_cost = HUGE_VAL, best_q[4];
     for (e = 0; e < 2; ++e) {{
         if (!elbow_ok[e]) continue;
-        ap_call(e == 0 ? casadi_f1 : casadi_f2, wrist, &phi, out);
+        ap_call(e == 0 ? casadi_f1 : casadi_f2, wrist, &phi, fixed[e], out);
         if (!(out[12] > 1e-7)) return -3;
         for (s = 0; s < 2; ++s) {{
             if (!(out[13 + s] >= -1e-9)) return -3;
+            if (outside) {{ /* the joints of the branch outside their limits */
+                int mask = 0;
+                for (j = 0; j < 4; ++j) {{
+                    const double v = out[4 * s + j];
+                    if (!(v >= ap_q_lo[j] && v <= ap_q_hi[j])) mask |= 1 << j;
+                }}
+                /* -1: no pruning when this disagrees with the kernel's own flag */
+                outside[e][s] = (mask == 0) == (out[8 + s] > 0.5) ? mask : -1;
+            }}
             if (out[8 + s] > 0.5 && out[10 + s] < best_cost) {{
                 best = 2 * e + s;
                 best_cost = out[10 + s];
@@ -340,18 +425,41 @@ static int ap_posture_elbows(const double wrist[3], double phi, double q[4],
     return 1;
 }}
 
+/* the two roots of each equation A cos + B sin + C = 0 (eq = A, B, C per equation) that
+   has roots, as export_c.boundary_roots: atan2(B, A) +- acos(-C / rho), rho = |(A, B)|;
+   valid 1 where they exist (the roots of the others are not computed) */
+static void ap_roots(const double *eq, double *roots, double *valid) {{
+    int i;
+    for (i = 0; i < AP_NE; ++i) {{
+        const double A = eq[3 * i], B = eq[3 * i + 1], C = eq[3 * i + 2];
+        const double rho = sqrt(A * A + B * B);
+        double x, r, base, half;
+        if (!(rho > 1e-15 && C * C <= rho * rho)) {{
+            valid[2 * i] = valid[2 * i + 1] = 0.0;
+            continue;
+        }}
+        base = atan2(B, A);
+        x = -C / rho;
+        r = x * (x * x <= 1.0) + 1.0 * (x > 1.0) - 1.0 * (x < -1.0);
+        half = atan2(sqrt(1.0 - r * r), r);
+        roots[2 * i] = base + half;
+        roots[2 * i + 1] = base - half;
+        valid[2 * i] = valid[2 * i + 1] = 1.0;
+    }}
+}}
+
 /* Criterion I swivel angle [rad] and joint angles q1..q4 [rad] for a wrist position [m] in the
    base frame. Returns 0, 1 when the angle was moved to the nearest feasible one, or a negative
    code: -1 out of reach, -2 no posture inside the joint limits. */
 int armposture_swivel_one(const double wrist[3], double *swivel, double q[4]) {{
-    double c1[6], roots[2 * AP_NR], dist[AP_NR], qq[4];
+    double c1[6], roots[2 * AP_NR], dist[AP_NR], offset[AP_NR], qq[4], fixed[2][AP_NF];
     double dx, dy, dz, scale, phi;
-    int i, j, k, r, elbow_ok[2];
+    int i, j, k, r, nv, index[AP_NR], elbow_ok[2], outside[2][2] = {{{{-1, -1}}, {{-1, -1}}}};
     if (!(isfinite(wrist[0]) && isfinite(wrist[1]) && isfinite(wrist[2]))) return -1;
     dx = wrist[0] - ap_shoulder[0];
     dy = wrist[1] - ap_shoulder[1];
     dz = wrist[2] - ap_shoulder[2];
-    ap_call(casadi_f0, wrist, 0, c1);
+    ap_call(casadi_f0, wrist, 0, 0, c1);
     if (!(c1[1] >= ap_reach_lo && c1[1] <= ap_reach_hi)) return -1;
     if (!(c1[2] > {geometry_tolerance})) return -3;
     scale = fmax(fmax(fabs(dx), fabs(dy)), fabs(dz));
@@ -362,7 +470,10 @@ int armposture_swivel_one(const double wrist[3], double *swivel, double q[4]) {{
     elbow_ok[0] = c1[4] >= ap_q4_lo && c1[4] <= ap_q4_hi;
     elbow_ok[1] = c1[5] >= ap_q4_lo && c1[5] <= ap_q4_hi;
     if (!elbow_ok[0] && !elbow_ok[1]) return -2;
-    r = ap_posture_elbows(wrist, phi, qq, elbow_ok);
+    for (k = 0; k < 2; ++k) {{
+        if (elbow_ok[k]) ap_call(k == 0 ? casadi_f5 : casadi_f6, wrist, 0, 0, fixed[k]);
+    }}
+    r = ap_posture_elbows(wrist, phi, qq, elbow_ok, (const double (*)[AP_NF])fixed, outside);
     if (r < 0) return r;
     if (r == 1) {{
         *swivel = phi;
@@ -370,38 +481,53 @@ int armposture_swivel_one(const double wrist[3], double *swivel, double q[4]) {{
         return 0;
     }}
     for (k = 0; k < 2; ++k) {{ /* roots[0 .. AP_NR): angles, then [AP_NR .. 2 AP_NR): valid */
-        double half[AP_NR];
         const int h = AP_NR / 2;
         if (elbow_ok[k]) {{
-            ap_call(k == 0 ? casadi_f3 : casadi_f4, wrist, 0, half);
-            for (i = 0; i < h; ++i) {{
-                roots[k * h + i] = half[i];
-                roots[AP_NR + k * h + i] = half[h + i];
-            }}
+            double eq[3 * AP_NE];
+            ap_call(k == 0 ? casadi_f3 : casadi_f4, wrist, 0, 0, eq);
+            ap_roots(eq, roots + k * h, roots + AP_NR + k * h);
         }} else {{
             for (i = 0; i < h; ++i) roots[AP_NR + k * h + i] = 0.0;
         }}
     }}
+    nv = 0; /* the valid roots, in their order (the first of equally near ones wins) */
     for (i = 0; i < AP_NR; ++i) {{
         if (roots[AP_NR + i] > 0.5) {{
             roots[i] = ap_wrap(roots[i]);
-            dist[i] = fabs(ap_wrap(roots[i] - phi));
-        }} else {{
-            dist[i] = HUGE_VAL;
+            offset[nv] = ap_wrap(roots[i] - phi);
+            dist[nv] = fabs(offset[nv]);
+            index[nv++] = i;
         }}
     }}
-    for (k = 0; k < AP_NR; ++k) {{ /* nearest valid root first */
-        int m = -1;
+    for (k = 0; k < nv; ++k) {{ /* nearest valid root first */
+        int m = -1, crossed[2] = {{0, 0}}, e, s, possible = 0;
         double dm = HUGE_VAL;
-        for (i = 0; i < AP_NR; ++i) {{
+        for (i = 0; i < nv; ++i) {{
             if (dist[i] < dm) {{ dm = dist[i]; m = i; }}
         }}
         if (m < 0) break;
         dist[m] = HUGE_VAL;
-        r = ap_posture_elbows(wrist, roots[m], qq, elbow_ok);
+        /* Between the angle and the root, a joint changes sides of its limits only at
+           a root of its own equations (or at a gimbal lock, where the branches may
+           trade places): a branch whose joints outside the limits at the angle have
+           no root on the way stays outside, and the root needs no posture. */
+        for (i = 0; i < nv; ++i) {{
+            const double a = fabs(offset[i]);
+            if (a <= AP_CROSS_MARGIN
+                || ((offset[i] >= 0.0) == (offset[m] >= 0.0) && a <= dm + AP_CROSS_MARGIN))
+                crossed[index[i] / (AP_NR / 2)] |= ap_label[index[i]];
+        }}
+        for (e = 0; e < 2; ++e) {{
+            for (s = 0; s < 2 && elbow_ok[e]; ++s) {{
+                if (outside[e][s] < 0 || (outside[e][s] & ~crossed[e]) == 0) possible = 1;
+            }}
+        }}
+        if (!possible && AP_PRUNE) continue;
+        r = ap_posture_elbows(wrist, roots[index[m]], qq, elbow_ok,
+                              (const double (*)[AP_NF])fixed, 0);
         if (r < 0) return r;
         if (r == 1) {{
-            *swivel = roots[m];
+            *swivel = roots[index[m]];
             for (j = 0; j < 4; ++j) q[j] = qq[j];
             return 1;
         }}
@@ -444,7 +570,10 @@ def generate_sources(expressions: SwivelExpressions, description: str) -> tuple[
     from .. import __version__
 
     cg = ca.CodeGenerator("armposture_swivel_gen.c", {"with_header": False, "casadi_int": "int"})
-    fns = (expressions.phi, *expressions.branches_elbow, *expressions.roots_elbow)
+    # casadi_f0 .. casadi_f6: the angle, the postures (+, -), the boundary equations
+    # (+, -), the swivel-independent set-ups (+, -)
+    fns = (expressions.phi, *expressions.posture_elbow, *expressions.equations_elbow,
+           *expressions.setup_elbow)
     for f in fns:
         cg.add(f)
     generated = cg.dump()
@@ -466,7 +595,12 @@ def generate_sources(expressions: SwivelExpressions, description: str) -> tuple[
         + defines
         + strip_exported_api(generated)
         + _DRIVER.format(
-            n_roots=expressions.n_roots, reach_lo=repr(float(c["reach"][0])),
+            n_roots=expressions.n_roots, n_equations=expressions.n_roots // 4,
+            labels=", ".join(str(v) for v in boundary_labels(c) for _ in range(2)),
+            q_lo=_c_array(np.asarray(c["lo"], float) - LIMIT_TOLERANCE),
+            q_hi=_c_array(np.asarray(c["hi"], float) + LIMIT_TOLERANCE),
+            n_fixed=max(int(f.numel_out(0)) for f in expressions.setup_elbow),
+            reach_lo=repr(float(c["reach"][0])),
             reach_hi=repr(float(c["reach"][1])), shoulder=_c_array(c["chain"].shoulder),
             geometry_tolerance=repr(GEOMETRY_TOLERANCE), target_tolerance=repr(TARGET_TOLERANCE),
             q4_lo=repr(float(c["lo"][3]) - LIMIT_TOLERANCE),
@@ -479,9 +613,11 @@ def generate_sources(expressions: SwivelExpressions, description: str) -> tuple[
 def strip_exported_api(code: str) -> str:
     """Drop casadi's exported API (wrappers, sizes, names).
 
-    The driver calls the static functions ``casadi_f0`` (angle, diagnostics and the
-    two elbow angles), ``casadi_f1``/``casadi_f2`` (the two branches of elbow root + / -)
-    and ``casadi_f3``/``casadi_f4`` (the boundary roots of elbow root + / -).
+    The driver of :func:`export_c` calls the static functions ``casadi_f0`` (angle,
+    diagnostics and the two elbow angles), ``casadi_f1``/``casadi_f2`` (the two
+    branches of elbow root + / -), ``casadi_f3``/``casadi_f4`` (the boundary equations
+    of elbow root + / -) and ``casadi_f5``/``casadi_f6`` (the swivel-independent
+    set-up of elbow root + / -).
     """
     out, skip, depth = [], False, 0
     for line in code.splitlines():
