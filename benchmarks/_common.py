@@ -22,7 +22,7 @@ class Result:
         items: how many items one timed run processes.
         baseline: name of the baseline measured in the same run (or "").
         baseline_seconds: the baseline's time per item [s] (or nan).
-        limit_seconds: the issue's target per item [s] (or nan).
+        limit_seconds: the target per item [s] (or nan).
     """
 
     name: str

@@ -1,7 +1,7 @@
-"""Controller-grade estimation (issue 11): per-update and per-step times, against the
+"""Controller-grade estimation: per-update and per-step times, against the
 previous implementation timed in the same run.
 
-The previous implementation is the untouched source tree before issue 11
+The previous implementation is the untouched source tree of the previous release
 (``$ARMPOSTURE_BASELINE_SRC``, default ``/work/baseline/src``), imported in a
 subprocess with ``PYTHONPATH`` set to it; its rows are skipped (ratio "-") when that
 tree is absent. Targets: streaming Criterion I at most 10 us per update, Criterion II

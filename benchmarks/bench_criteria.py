@@ -1,4 +1,4 @@
-"""Swivel-angle criteria (issue 3): Criterion I, the streaming estimator, Criterion II.
+"""Swivel-angle criteria: Criterion I, the streaming estimator, Criterion II.
 
 Targets: Criterion I closed form at most 0.5 us per sample batched and at least
 1000x faster than the brute force (eq 98 on the default 0.5 degree grid with

@@ -1,4 +1,4 @@
-"""The simulation study of Figs 8-11 (issue 5): 24^3 phase combinations x 100 draws.
+"""The simulation study of Figs 8-11: 24^3 phase combinations x 100 draws.
 
 Target: the whole study in under 30 s on this machine (aim: 10 s). The vectorised
 study (bilinear decomposition into elbow and forearm terms, matrix products) is

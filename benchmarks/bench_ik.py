@@ -1,4 +1,4 @@
-"""Analytic swivel-angle IK against a numerical damped least-squares CLIK (issue 2).
+"""Analytic swivel-angle IK against a numerical damped least-squares CLIK.
 
 Targets: 2 us per pose batched, 20 us for one call from Python. The baseline is a
 damped least-squares closed-loop IK on Pinocchio that reaches the same wrist and
@@ -48,7 +48,7 @@ CORE_CALLS = {
 
 
 def _import_before():
-    """The package before issue 10, imported as ``armposture_before`` (or None)."""
+    """The package before the core rewrite, imported as ``armposture_before`` (or None)."""
     init = BASELINE_SRC / "armposture" / "__init__.py"
     if not init.is_file():
         return None
@@ -100,7 +100,7 @@ def core_calls(package, quick: bool) -> dict[str, tuple[Callable[[], object], in
 
 
 def core_against_baseline(quick: bool) -> list[Result]:
-    """The core calls, this tree against the source before issue 10, same process."""
+    """The core calls, this tree against the source before the core rewrite, same process."""
     before = _import_before()
     if before is None:
         print(f"  no baseline source at {BASELINE_SRC}: core comparison skipped")
@@ -118,8 +118,8 @@ def core_against_baseline(quick: bool) -> list[Result]:
                 call()
                 best[side][name] = min(best[side][name],
                                        (time.process_time() - start) / items)
-    return [Result(f"core (issue 10): {label}", best["new"][k], 1,
-                   "same call, source before issue 10", best["old"][k])
+    return [Result(f"core: {label}", best["new"][k], 1,
+                   "same call, source before the core rewrite", best["old"][k])
             for k, label in CORE_CALLS.items()]
 
 

@@ -1,4 +1,4 @@
-"""Marker CSV reading at scale (issue 13 item 6): 1,000,000 rows in <= 2 s and <= 300 MB.
+"""Marker CSV reading at scale: 1,000,000 rows in <= 2 s and <= 300 MB.
 
 The file holds a time column and three markers (shoulder, elbow, wrist: 10 columns,
 about 200 MB of text), written by :func:`armposture.mocap.write_marker_csv`. The
@@ -25,7 +25,7 @@ import numpy as np
 
 from _common import Result
 
-LIMIT_SECONDS = 2.0  # for 1,000,000 rows (issue 13)
+LIMIT_SECONDS = 2.0  # for 1,000,000 rows
 LIMIT_MB = 300.0
 
 _CHILD = r"""
@@ -69,7 +69,7 @@ def _write(path: Path, rows: int) -> None:
 
 
 def _old_parse(path: Path) -> np.ndarray:
-    """The parsing of the reader before issue 13 (csv module, one float() per field)."""
+    """The parsing of the previous reader (csv module, one float() per field)."""
     text = path.read_text(encoding="utf-8").splitlines()
     rows = list(csv.reader(text[1:]))
     return np.array([[float(v) if v.strip() else np.nan for v in r] for r in rows[1:] if r])

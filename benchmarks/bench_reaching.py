@@ -1,4 +1,4 @@
-"""Benchmark: a 100,000-frame marker recording through Criterion I (issue 4 target < 1 s).
+"""Benchmark: a 100,000-frame marker recording through Criterion I (target < 1 s).
 
 The pipeline timed is what :func:`armposture.mocap.analysis.analyse_recording` does
 per frame without gap filling and Criterion II: joint centres from the box-lifting

@@ -1,4 +1,4 @@
-"""``armposture swivel --criterion one`` at scale (issue 13 item 6): 1,000,000 rows in
+"""``armposture swivel --criterion one`` at scale: 1,000,000 rows in
 <= 8 s and <= 500 MB.
 
 The input is a smooth wrist trajectory at 1 kHz (``time,wrist_x,wrist_y,wrist_z``,
@@ -29,7 +29,7 @@ import numpy as np
 
 from _common import Result
 
-LIMIT_SECONDS = 8.0  # for 1,000,000 rows (issue 13)
+LIMIT_SECONDS = 8.0  # for 1,000,000 rows
 LIMIT_MB = 500.0
 BASELINE_SRC = Path(os.environ.get("ARMPOSTURE_BASELINE_SRC", "/work/baseline/src"))
 

@@ -1,4 +1,4 @@
-"""Donders fit (eq 9) and rotation-vector conversion (issue 6).
+"""Donders fit (eq 9) and rotation-vector conversion.
 
 Target: a Donders fit of 10^6 samples in under 1 s. Baselines measured in the
 same run: ``numpy.linalg.lstsq`` (SVD) on the eq 9 design matrix of the same

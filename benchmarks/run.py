@@ -1,7 +1,7 @@
 """Run every benchmark: ``python benchmarks/run.py [--quick] [NAME ...]``.
 
 Each ``benchmarks/bench_<name>.py`` exposes ``run(quick: bool) -> list[Result]``.
-The table printed gives the time per item, the issue's target, and the ratio
+The table printed gives the time per item, the target, and the ratio
 against a baseline measured in the same run.
 """
 
