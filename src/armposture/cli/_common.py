@@ -31,6 +31,7 @@ __all__ = [
     "add_subcommand",
     "add_arm_options",
     "add_study_options",
+    "add_study_subcommand",
     "at_data_row",
     "folder",
     "final_path",
@@ -91,6 +92,21 @@ def add_study_options(p: argparse.ArgumentParser, *, out_help: str, quick_help: 
     p.add_argument("--quick", action="store_true", help=quick_help)
     if seed_option:
         p.add_argument("--seed", type=seed, default=0, help=seed_help)
+
+
+def add_study_subcommand(subparsers: argparse._SubParsersAction, name: str, *, help: str,
+                         description: str, examples: str, quick_help: str,
+                         seed_help: str = "seed of every random generator (default 0)",
+                         ) -> argparse.ArgumentParser:
+    """A study's subcommand: :func:`add_subcommand` with ``-o DIR``, ``--quick``, ``--seed``.
+
+    The output folder holds the study's tables and figures (:func:`add_study_options`).
+    """
+    p = add_subcommand(subparsers, name, help=help, description=description,
+                       examples=examples)
+    add_study_options(p, out_help="output folder of the tables and figures",
+                      quick_help=quick_help, seed_help=seed_help)
+    return p
 
 
 def seed(text: str) -> int:

@@ -12,7 +12,7 @@ from __future__ import annotations
 import argparse
 import sys
 
-from ._common import add_study_options, add_subcommand
+from ._common import add_study_subcommand
 
 DESCRIPTION = """\
 The drawing study of Soechting and Terzuolo (1986): random sinusoidal arm-angle
@@ -32,14 +32,12 @@ armposture drawing -o out/drawing --side left --seed 3"""
 
 def add_parser(subparsers: argparse._SubParsersAction) -> None:
     """Register the ``drawing`` subcommand."""
-    p = add_subcommand(
+    p = add_study_subcommand(
         subparsers, "drawing",
         help="drawing movements: simulation of Figs 8-11 and the inverse to EXO-UL7 joints",
-        description=DESCRIPTION, examples=EXAMPLES)
-    add_study_options(p, out_help="output folder of the tables and figures",
-                      quick_help="small version: a 30-deg phase grid x 20 draws (a few "
-                                 "seconds)",
-                      seed_help="seed of the random draws (default 0)")
+        description=DESCRIPTION, examples=EXAMPLES,
+        quick_help="small version: a 30-deg phase grid x 20 draws (a few seconds)",
+        seed_help="seed of the random draws (default 0)")
     p.add_argument("--side", choices=("right", "left"), default="right",
                    help="drawing arm for the inverse (default right)")
     p.set_defaults(func=run)

@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import argparse
 
-from ._common import add_study_options, add_subcommand
+from ._common import add_study_subcommand
 
 DESCRIPTION = """\
 Posture statistics of paper 004 (posture consistency, systematic error, p_TJ,
@@ -49,14 +49,12 @@ armposture reaching -o out/box --recording - --markers pyomeca_box_lifting < tri
 
 def add_parser(subparsers: argparse._SubParsersAction) -> None:
     """Register the ``reaching`` subcommand."""
-    p = add_subcommand(
+    p = add_study_subcommand(
         subparsers, "reaching",
         help="posture statistics of the reaching protocol (simulated) or of recordings",
-        description=DESCRIPTION, examples=EXAMPLES)
-    add_study_options(p, out_help="output folder of the tables and figures",
-                      quick_help="small version (2 subjects, 1 repeat; recordings: the first "
-                                 "200 frames)",
-                      seed_help="seed of the simulated subjects (default 0)")
+        description=DESCRIPTION, examples=EXAMPLES,
+        quick_help="small version (2 subjects, 1 repeat; recordings: the first 200 frames)",
+        seed_help="seed of the simulated subjects (default 0)")
     p.add_argument("--recording", nargs="+", metavar="FILE", default=None,
                    help="marker recordings (C3D, TRC or CSV) to analyse instead of the "
                         "simulation; '-' reads one from standard input")

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import argparse
 
-from ._common import add_study_options, add_subcommand, folder
+from ._common import add_study_subcommand, folder
 
 DESCRIPTION = """\
 The wrist studies of Campolo et al. and Tagliamonte et al.: Donders surfaces of
@@ -33,12 +33,11 @@ armposture wrist -o out/wrist --data ../shared/data --seed 2"""
 
 def add_parser(subparsers: argparse._SubParsersAction) -> None:
     """Register the ``wrist`` subcommand."""
-    p = add_subcommand(
+    p = add_study_subcommand(
         subparsers, "wrist",
         help="wrist pointing: Donders surfaces, InMotion3 identification and force control",
-        description=DESCRIPTION, examples=EXAMPLES)
-    add_study_options(p, out_help="output folder of the tables and figures",
-                      quick_help="small settings (a few seconds)")
+        description=DESCRIPTION, examples=EXAMPLES,
+        quick_help="small settings (a few seconds)")
     p.add_argument("--data", default=None, metavar="DIR", type=folder,
                    help="folder of the real recordings (default: $ARMPOSTURE_DATA or "
                         "../shared/data; a folder, so not '-')")
