@@ -14,7 +14,7 @@ import pytest
 import armposture
 from armposture.criteria import criterion_two, load_criterion_two
 from armposture.criteria.criterion_two import CandidateDynamics, GreedyStepper
-from armposture.exceptions import UnreachableError
+from armposture.exceptions import JointLimitError, UnreachableError
 from armposture.kinematics import Fan
 
 
@@ -114,6 +114,47 @@ def test_compiled_branch_choice_is_the_one_of_arm_inverse(tmp_path, monkeypatch)
             np.testing.assert_allclose(ctx[1].params[2:6], q_ref, rtol=0, atol=1e-12)
             checked += 1
     assert checked > 40
+
+
+@needs_cc
+def test_the_step_in_c_is_the_python_search_on_the_same_kernel(tmp_path, monkeypatch):
+    """armposture_c2_step (the whole greedy step in C, its state in the caller's
+    buffer) against GreedyStepper._search on the compiled kernel: the same bits; and
+    the state it leaves is the next step's."""
+    monkeypatch.setenv("ARMPOSTURE_CACHE", str(tmp_path))
+    arm = armposture.load_exo_ul7("right")
+    stepper = GreedyStepper(arm, load_criterion_two(), native=True)
+    rng = np.random.default_rng(29)
+    compared = 0
+    for _ in range(60):
+        w = rng.uniform([-0.15, 0.15, -0.3], [0.2, 0.4, 0.1])
+        phi_prev = float(rng.uniform(-np.pi, np.pi))
+        try:
+            got = arm.nearest_feasible(w + rng.normal(0.0, 0.002, 3), phi_prev)
+        except (JointLimitError, UnreachableError):
+            continue
+        phi_prev = float(got.swivel)
+        q_prev = np.asarray(got.q)[:4]
+        qd_prev, tau_prev = rng.normal(0.0, 0.5, 4), rng.normal(0.0, 3.0, 4)
+        phi_before = None if rng.random() < 0.3 else phi_prev - float(rng.normal(0.0, 0.01))
+        ctx = stepper._native_context(w, phi_prev, q_prev, qd_prev, tau_prev, 0.01)
+        if ctx is None:
+            continue
+        ref = stepper._search(ctx, w, phi_prev, q_prev, qd_prev, tau_prev, 0.01, phi_before,
+                              restart=False)
+        if ref is None:  # no candidate of the continuous branch: the NumPy restart path
+            continue
+        ours = stepper.step(w, phi_prev, q_prev, qd_prev, tau_prev, 0.01, 1, phi_before)
+        assert ours[0] == ref[0]
+        for a, b in zip(ours[1:], ref[1:], strict=True):
+            assert np.array_equal(a, b)
+        state = stepper._ws.state
+        assert state[0] == ours[0] and state[1] == phi_prev and state[2] == 1.0
+        np.testing.assert_array_equal(state[3:7], ours[2])
+        np.testing.assert_array_equal(state[7:11], ours[3])
+        np.testing.assert_array_equal(state[11:15], ours[5])
+        compared += 1
+    assert compared >= 30, compared
 
 
 @needs_cc

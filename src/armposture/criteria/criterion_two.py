@@ -466,8 +466,12 @@ class GreedyStepper:
 
     With ``native`` (default: when a C compiler is available) the candidates are
     evaluated by the compiled kernel of :mod:`armposture.criteria.native` (the same
-    arithmetic, tested equal to the NumPy path); a step it cannot take (a degenerate
-    wrist, no feasible candidate on the continuous branch) falls back to NumPy.
+    arithmetic, tested equal to the NumPy path), and the whole search of a step runs
+    in C (``armposture_c2_step``, its state in this stepper's
+    :class:`~armposture.criteria.native.StepWorkspace`; tested bit-equal to
+    :meth:`_search` on the same kernel); a step it cannot take (a degenerate wrist,
+    no feasible candidate on the continuous branch) falls back to NumPy. A stepper
+    holds buffers: one per thread (a lock keeps concurrent calls apart).
 
     Args:
         arm: an :class:`armposture.Arm`.
@@ -517,6 +521,9 @@ class GreedyStepper:
             self._ws = self.native.workspace(self._candidates.size + n_local
                                              + self.fine_offsets.size + 1)
             self._ws.phi[n_local:n_local + self.grid.size] = self.grid
+            mask = np.zeros(4)
+            mask[self.sel] = 1.0
+            self._ws.search(self.offsets, self.grid, self.fine_offsets, mask)
         self._tau_by_joint = sel == [0, 1, 2, 3]
 
     @property
@@ -624,13 +631,26 @@ class GreedyStepper:
         """
         wrist = np.asarray(wrist, float)
         q_prev = np.asarray(q_prev, float)
-        with self._lock:
-            ctx = self._native_context(wrist, phi_prev, q_prev, qd_prev, tau_prev, dt)
-            if ctx is not None:
-                got = self._search(ctx, wrist, phi_prev, q_prev, qd_prev, tau_prev, dt,
-                                   phi_before, restart=False)
-                if got is not None:
-                    return got
+        ws = self._ws
+        if ws is not None:
+            # the whole search in C (armposture_c2_step: the search of _search on the
+            # compiled kernel, the same bits), from the state written here
+            with self._lock:
+                st = ws.state
+                st[0] = phi_prev
+                st[1], st[2] = (0.0, 0.0) if phi_before is None else (phi_before, 1.0)
+                if self._tau_by_joint:
+                    np.concatenate((q_prev, qd_prev, tau_prev), out=st[3:15])
+                else:
+                    np.concatenate((q_prev, qd_prev), out=st[3:11])
+                    st[11:15] = 0.0
+                    st[11:15][self.sel] = tau_prev
+                ws.inputs[:3] = wrist
+                if ws.step(dt) == 0:
+                    r = ws.result.copy()
+                    row = r[1:]
+                    return (float(r[0]), row[0], row[1:5], row[5:9], row[9:13],
+                            row[self._tau_columns])
         fan, q_ref = self._fan(wrist, self.reference(wrist, phi_prev, q_prev, index),
                                phi_prev, index)
         ctx = (fan, q_ref, [None], wrist)

@@ -49,6 +49,9 @@ OUTPUTS = 17
 #: Parameters: elbow sign, shoulder sign, q_ref (4), q_prev (4), qd_prev (4),
 #: tau_prev (4), dt.
 PARAMETERS = 19
+#: Values of ``armposture_c2_state``: phi_prev, phi_before, has_before, q (4), qd (4),
+#: tau (4).
+STATE = 15
 
 _LOOP = r"""
 /* once: the parts of the posture that do not depend on the candidate (casadi_f3);
@@ -141,6 +144,127 @@ int armposture_c2_prepare(const double *in, double *p) {
         p[14 + j] = in[11 + j];
     }
     p[18] = in[16];
+    return 0;
+}
+
+/* The state of a Criterion II stream between two steps, owned by the caller: the
+   swivel angle at the previous sample and the one before it (has_before 0 at the
+   first step), the previous joints q1..q4 [rad], their rates [rad/s] and torques
+   [N m] (by joint, 0 for the joints outside the cost). */
+typedef struct {
+    double phi_prev, phi_before, has_before;
+    double q[4], qd[4], tau[4];
+} armposture_c2_state;
+
+/* numpy.argmin over n values at the given stride: the first minimum, or the first NaN */
+static int ap_argmin(const double *c, int n, int stride) {
+    int i, b = 0;
+    double v = c[0];
+    if (isnan(v)) return 0;
+    for (i = 1; i < n; ++i) {
+        const double x = c[i * stride];
+        if (isnan(x)) return i;
+        if (x < v) {
+            v = x;
+            b = i;
+        }
+    }
+    return b;
+}
+
+/* One greedy step of Criterion II, the search of GreedyStepper._search: the whole-circle
+   grid, the previous angle and a local grid around 2 phi_prev - phi_before; a local grid
+   around the best when it is not in that one; a fine grid; one parabolic step. grids:
+   the local offsets (n_local), the whole-circle grid (n_grid), the fine offsets (n_fine).
+   phi and out: room for n_local + n_grid + 1 + n_local + n_fine + 1 candidates (rows of
+   OUTPUTS values). result: the wrapped angle in [-pi, pi), then the chosen row (cost, q,
+   qd, qdd, tau). tau_mask: 1 for the joints of the cost. Returns 0 (the state advanced
+   to the new sample), 1 no candidate of the branch continuous with the previous
+   posture inside the limits, 2 a branch not finite at the previous angle (a degenerate
+   wrist); the state is unchanged on a nonzero return. */
+int armposture_c2_step(armposture_c2_state *st, const double *wrist, double dt,
+                       const double *grids, int n_local, int n_grid, int n_fine,
+                       const double *tau_mask, double *phi, double *out, double *result) {
+    const double pi = 3.141592653589793, two_pi = 2.0 * 3.141592653589793;
+    const double *offsets = grids, *grid = grids + n_local, *fine_offsets = grid + n_grid;
+    double in[17], p[19], best_phi, x;
+    const double *row;
+    int i, j, k, best, n = n_local + n_grid + 1, used;
+    for (j = 0; j < 3; ++j) in[j] = wrist[j];
+    for (j = 0; j < 4; ++j) {
+        in[3 + j] = st->q[j];
+        in[7 + j] = st->qd[j];
+        in[11 + j] = st->tau[j];
+    }
+    in[15] = st->phi_prev;
+    in[16] = dt;
+    if (armposture_c2_prepare(in, p)) return 2;
+    {
+        const double predicted = st->has_before > 0.5 ? 2.0 * st->phi_prev - st->phi_before
+                                                       : st->phi_prev;
+        for (i = 0; i < n_local; ++i) phi[i] = predicted + offsets[i];
+        for (i = 0; i < n_grid; ++i) phi[n_local + i] = grid[i];
+        phi[n - 1] = st->phi_prev;
+    }
+    if (armposture_c2_many(n, in, phi, p, out)) return 2;
+    best = ap_argmin(out, n, 17);
+    if (!isfinite(out[17 * best])) return 1;
+    best_phi = phi[best];
+    row = out + 17 * best;
+    used = n;
+    if (best >= n_local) {
+        double *local = phi + used, *lrows = out + 17 * used;
+        for (i = 0; i < n_local; ++i) local[i] = best_phi + offsets[i];
+        if (armposture_c2_many(n_local, in, local, p, lrows)) return 2;
+        k = ap_argmin(lrows, n_local, 17);
+        if (lrows[17 * k] < row[0]) {
+            best_phi = local[k];
+            row = lrows + 17 * k;
+        }
+        used += n_local;
+    }
+    {
+        double *fine = phi + used, *frows = out + 17 * used;
+        int kf;
+        for (i = 0; i < n_fine; ++i) fine[i] = best_phi + fine_offsets[i];
+        if (armposture_c2_many(n_fine, in, fine, p, frows)) return 2;
+        kf = ap_argmin(frows, n_fine, 17);
+        if (frows[17 * kf] < row[0]) {
+            best_phi = fine[kf];
+            row = frows + 17 * kf;
+        }
+        used += n_fine;
+        /* the vertex of the parabola through the fine grid's best and its neighbours
+           (_parabola_vertex, not periodic) */
+        if (kf > 0 && kf < n_fine - 1) {
+            const double lo = frows[17 * (kf - 1)], hi = frows[17 * (kf + 1)];
+            const double mid = frows[17 * kf];
+            if (isfinite(lo) && isfinite(hi)) {
+                const double curvature = lo - 2.0 * mid + hi;
+                if (curvature > 0.0) {
+                    const double h = fine[1] - fine[0];
+                    double *one = phi + used, *xrow = out + 17 * used;
+                    x = fine[kf] + 0.5 * h * (lo - hi) / curvature;
+                    one[0] = x;
+                    if (armposture_c2_many(1, in, one, p, xrow)) return 2;
+                    if (xrow[0] < row[0]) {
+                        best_phi = x;
+                        row = xrow;
+                    }
+                }
+            }
+        }
+    }
+    result[0] = ap_pymod(best_phi + pi, two_pi) - pi;
+    for (j = 0; j < 17; ++j) result[1 + j] = row[j];
+    st->phi_before = st->phi_prev;
+    st->has_before = 1.0;
+    st->phi_prev = result[0];
+    for (j = 0; j < 4; ++j) {
+        st->q[j] = row[1 + j];
+        st->qd[j] = row[5 + j];
+        st->tau[j] = tau_mask[j] > 0.5 ? row[13 + j] : 0.0;
+    }
     return 0;
 }
 
@@ -276,6 +400,9 @@ class CandidateEvaluator:
         lib.armposture_c2_branches.restype = ctypes.c_int
         lib.armposture_c2_prepare.argtypes = [vp, vp]
         lib.armposture_c2_prepare.restype = ctypes.c_int
+        lib.armposture_c2_step.argtypes = [vp, vp, ctypes.c_double, vp, ctypes.c_int,
+                                           ctypes.c_int, ctypes.c_int, vp, vp, vp, vp]
+        lib.armposture_c2_step.restype = ctypes.c_int
         self._lib = lib
         self._many = lib.armposture_c2_many
         self._branches = lib.armposture_c2_branches
@@ -353,13 +480,45 @@ class StepWorkspace:
     def __init__(self, library: ctypes.CDLL, capacity: int) -> None:
         self._many = library.armposture_c2_many
         self._prepare = library.armposture_c2_prepare
+        self._step = library.armposture_c2_step
         self.inputs = np.zeros(17)
         self.params = np.zeros(PARAMETERS)
+        #: ``armposture_c2_state``: phi_prev, phi_before, has_before (0/1), q (4),
+        #: qd (4), tau (4, by joint) [rad, rad/s, N m]
+        self.state = np.zeros(STATE)
+        #: the wrapped angle and the chosen row of the last :meth:`step`
+        self.result = np.zeros(1 + OUTPUTS)
         self._in_at = self.inputs.ctypes.data
         self._p_at = self.params.ctypes.data
+        self._state_at = self.state.ctypes.data
+        self._result_at = self.result.ctypes.data
+        self._search: tuple | None = None
         self.phi = np.zeros(0)
         self.out = np.zeros((0, OUTPUTS))
         self._grow(capacity)
+
+    def search(self, offsets: np.ndarray, grid: np.ndarray, fine_offsets: np.ndarray,
+               tau_mask: np.ndarray) -> None:
+        """Set the grids of :meth:`step` [rad] and the joints of the cost (1/0 by joint)."""
+        grids = np.concatenate([offsets, grid, fine_offsets]).astype(np.float64)
+        mask = np.asarray(tau_mask, np.float64).reshape(4).copy()
+        self._grow(2 * offsets.size + grid.size + fine_offsets.size + 2)
+        self._search = (grids, mask, grids.ctypes.data, mask.ctypes.data,
+                        offsets.size, grid.size, fine_offsets.size)
+
+    def step(self, dt: float) -> int:
+        """One greedy step in C from :attr:`state` to the wrist in ``inputs[:3]`` [m].
+
+        The search of :meth:`GreedyStepper._search` (same grids, same arithmetic), and
+        the state advanced to the new sample. Returns 0 (:attr:`result` written), 1 no
+        candidate of the continuous branch inside the limits, 2 a degenerate wrist (the
+        state unchanged on a nonzero return).
+        """
+        if self._search is None:
+            raise RuntimeError("StepWorkspace.search() sets the grids before step().")
+        _, _, grids_at, mask_at, n_local, n_grid, n_fine = self._search
+        return self._step(self._state_at, self._in_at, dt, grids_at, n_local, n_grid, n_fine,
+                          mask_at, self._phi_at, self._out_at, self._result_at)
 
     def _grow(self, n: int) -> None:
         phi, out = np.zeros(n), np.zeros((n, OUTPUTS))
