@@ -18,8 +18,8 @@ rendered page, naming where the report has it:
   right above a Markdown table tags every number in its body: the cell of row ``i``
   (not counting the header) and column ``j + 1`` (the first column holds the labels)
   is ``PATH`` with ``{row}`` and ``{col}`` replaced by the ``i``-th row and ``j``-th
-  column name; a row named ``-`` is not checked. ``P1 & P2`` for cells of two
-  numbers (``29.4 (7.9)``: a mean and its SD).
+  column name; a row or column named ``-`` is not checked. ``P1 & P2`` for cells of
+  two numbers (``29.4 (7.9)``: a mean and its SD; a cell of one number is ``P1``).
 
 The shown number must equal the report's value rounded to the shown decimals, so a
 doc cannot drift from the report. The expected values are never typed here: the
@@ -142,12 +142,12 @@ def table_tags() -> list[tuple[str, int, str, str]]:
                 cells = [c.strip().strip("*") for c in line.strip().strip("|").split("|")][1:]
                 for cell, col in zip(cells, cols, strict=False):
                     shown = re.findall(NUMBER, cell)
-                    if not shown:
+                    if not shown or col == "-":
                         continue
-                    assert len(shown) == len(paths), (
+                    assert len(shown) <= len(paths), (
                         f"{doc.name}:{first + i}: cell {cell!r} has {len(shown)} numbers, "
                         f"the tag names {len(paths)} ({' & '.join(paths)})")
-                    for number, one in zip(shown, paths, strict=True):
+                    for number, one in zip(shown, paths, strict=False):
                         found.append((doc.name, first + i, number,
                                       one.replace("{row}", row).replace("{col}", col)))
     return found
