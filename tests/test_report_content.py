@@ -1,5 +1,7 @@
 """The report a reviewer reads (``armposture reproduce --quick``): no internal references,
-every figure captioned, every comparison with a paper value has its difference.
+every figure captioned, every comparison with a paper value has its difference, every
+row outside the paper's range says specifically why, numbers from random draws carry
+their spread over seeds.
 
 The checks are plain functions (:func:`problems`), first shown to catch each fault on a
 page rendered from a synthetic study, then run on the real quick report.
@@ -15,10 +17,11 @@ from pathlib import Path
 
 import pytest
 
+from armposture.exceptions import InputError
 from armposture.report import Comparison, Section
 from armposture.report.html import render_report
 from armposture.report.reproduce import StudyOutcome
-from armposture.report.section import compare, has_paper_value
+from armposture.report.section import ONE_SEED, compare, has_paper_value, over_seeds
 
 INTERNAL = re.compile(r"\bissues?\b|seeds README|\(issue target\)", re.I)
 FIGURE = re.compile(r"<figure\b[^>]*>(.*?)</figure>", re.S)
@@ -26,6 +29,36 @@ CAPTION = re.compile(r"<figcaption>(.*?)</figcaption>", re.S)
 ROW = re.compile(r"<tr>(.*?)</tr>", re.S)
 CELL = re.compile(r"<td[^>]*>(.*?)</td>", re.S)
 COMPARISONS = re.compile(r"<table class='comparisons'>(.*?)</table>", re.S)
+VERDICT = re.compile(r'class="verdict-([a-z-]+)"')
+#: Words that say nothing about a cause: a why made of these and numbers restates the
+#: difference (``"diff +0.05 N m (+48 %); model SD 0.01 over 3 seeds"``).
+NO_CAUSE = frozenset("""
+    the and for from with over under per its our ours paper paper's model mean median sd
+    seed seeds diff difference percent percentage points within not deg above below bound
+    outside inside range exact recovery error errors differs differ reproduced value values
+    simulated subjects subject quick run noisy full size trial trials raw gives change
+    number numbers this that than are was were has have""".split())
+
+
+def why_problem(quantity: str, why: str, difference: str) -> str | None:
+    """Why an out-of-range row's why-cell is not a specific cause (None when it is one).
+
+    An honest heuristic: the cell must not be empty, must hold at least six distinct
+    words that are neither numbers, units nor generic report words (:data:`NO_CAUSE`),
+    and must not repeat the difference (the difference column says it already).
+    """
+    if not why or why == "not explained yet":
+        return f"{quantity!r}: outside the paper's range with no why"
+    words = {w.lower() for w in re.findall(r"[A-Za-z][A-Za-z_'-]{2,}", why)}
+    cause = words - NO_CAUSE
+    if len(cause) < 6:
+        return (f"{quantity!r}: the why {why!r} only restates numbers (words beyond them: "
+                f"{sorted(cause)})")
+    head = difference.split(" (")[0].strip()
+    if (head and re.search(r"\d", head) and head in why) or re.search(
+            r"\bdiff(erence)?\s*[-+]?\d", why, re.I):
+        return f"{quantity!r}: the why {why!r} repeats the difference {difference!r}"
+    return None
 
 
 def text_of(fragment: str) -> str:
@@ -47,14 +80,28 @@ def problems(page: str) -> list[str]:
         if len(words) < 6 or " ".join(words).lower() in (stem.lower(), stem.lower()[6:]):
             found.append(f"figure {src.group(1) if src else '?'} without a real caption: "
                          f"{' '.join(words)!r}")
+    out_of_range: list[tuple[str, str]] = []
     for table in COMPARISONS.findall(page):
         for row in ROW.findall(table):
-            cells = [text_of(c) for c in CELL.findall(row)]
-            if len(cells) < 5:
+            raw = CELL.findall(row)
+            cells = [text_of(c) for c in raw]
+            if len(cells) < 6:
                 continue  # the header row
-            quantity, paper, diff = cells[0], cells[2], cells[4]
+            quantity, paper, diff, why = cells[0], cells[2], cells[4], cells[5]
             if has_paper_value(paper) and (not diff or diff.startswith("not comparable")):
                 found.append(f"comparison {quantity!r}: paper {paper!r} but no difference")
+            verdict = VERDICT.search(raw[4])
+            if verdict and verdict.group(1) in ("differs", "not-reproduced"):
+                difference = text_of(re.sub(r"<br>.*", "", raw[4], flags=re.S))
+                if problem := why_problem(quantity, why, difference):
+                    found.append(problem)
+                out_of_range.append((quantity, why))
+    # one sentence pasted on many rows explains none of them
+    whys = [w for _, w in out_of_range if w]
+    for why in sorted(set(whys)):
+        if whys.count(why) >= 3:
+            found.append(f"the same why on {whys.count(why)} rows outside the paper's range "
+                         f"(not specific to any): {why!r}")
     return found
 
 
@@ -65,10 +112,12 @@ def _fig(path: Path) -> Path:
     return path
 
 
-def _page(tmp_path: Path, *, caption: str, paper, note: str = "") -> str:
+def _page(tmp_path: Path, *, caption: str, paper, note: str = "", ours="0.4 / 0.5",
+          rows: int = 1) -> str:
     section = Section("demo", "Demo", "simulated", figures=[
         (Path("demo/fig_one.png"), caption)],
-        comparisons=[Comparison("error", "0.4 / 0.5", paper, "deg", note, "004 Fig 12")])
+        comparisons=[Comparison(f"error {k}", ours, paper, "deg", note, "004 Fig 12")
+                     for k in range(rows)])
     _fig(tmp_path / "demo" / "fig_one.png")
     return render_report([StudyOutcome("demo", "ok", 1.0, section=section)],
                          {"quick": True}, root=tmp_path)
@@ -76,7 +125,7 @@ def _page(tmp_path: Path, *, caption: str, paper, note: str = "") -> str:
 
 def test_the_checks_catch_each_fault_on_a_synthetic_page(tmp_path):
     good = _page(tmp_path, caption="Swivel angle against time for the two estimators, "
-                 "look for the blue curve below the red one", paper="0.5 / 0.5")
+                 "look for the blue curve below the red one", paper="0.4 / 0.5")
     assert problems(good) == []
     assert any("without a real caption" in p for p in
                problems(_page(tmp_path, caption="fig one", paper="0.5 / 0.5")))
@@ -90,6 +139,52 @@ def test_the_checks_catch_each_fault_on_a_synthetic_page(tmp_path):
     assert any("no difference" in p for p in problems(_page(
         tmp_path, caption="a long enough caption that says what to look at",
         paper="0.5 / 0.5 / 0.7")))
+
+
+def test_an_out_of_range_row_needs_a_specific_why(tmp_path):
+    caption = "a long enough caption that says what to look at"
+
+    def found(note: str, rows: int = 1) -> list[str]:
+        return problems(_page(tmp_path, caption=caption, paper="< 0.2", ours=0.4, note=note,
+                              rows=rows))
+
+    cause = ("the simulated load cell has a constant offset which the regression's "
+             "intercept cannot tell from the residual torque")
+    assert found(cause) == []
+    assert any("no why" in p for p in found(""))
+    for restating in ("diff +0.2 deg (+100 %); model SD 0.01 over 3 simulated subjects",
+                      "mean over 1 seed(s); raw b +29.9 %", "0 (exact recovery)",
+                      "OUTSIDE: 0.2 above the bound"):
+        assert any("restates" in p or "repeats" in p for p in found(restating)), restating
+    # words enough, but the difference pasted in
+    assert any("repeats the difference" in p for p in found(
+        f"{cause}: OUTSIDE: 0.2 above the bound"))
+    # the same sentence on every row explains none
+    assert any("same why on 3 rows" in p for p in found(cause, rows=3))
+    # a row inside the paper's range needs no why
+    assert problems(_page(tmp_path, caption=caption, paper="< 5", ours=0.4, note="")) == []
+
+
+def test_numbers_over_seeds_show_their_mean_sd_and_range(tmp_path):
+    # independent arithmetic: mean 17.27, SD sqrt((3.967^2 + 4.233^2 + 0.267^2) / 2) = 4.11
+    assert over_seeds([13.3, 21.5, 17.0]) == (
+        17.3, "± 4.1 (SD over 3 seeds; min to max 13.3 to 21.5)")
+    assert over_seeds([[1.0, 10.0], [3.0, 14.0]], digits=0) == (
+        "2 / 12", "± 1 / ± 3 (SD over 2 seeds; min to max 1 to 3 / 10 to 14)")
+    assert over_seeds([2.5]) == (2.5, ONE_SEED)
+    with pytest.raises(InputError, match="finite"):
+        over_seeds([1.0, float("nan")])
+    with pytest.raises(InputError, match="n_seeds"):
+        over_seeds([])
+    section = Section("demo", "Demo", "simulated", comparisons=[
+        Comparison("a", 17.3, 17.0, "deg", "", "", "± 4.1 (SD over 3 seeds; min to max 13.3 "
+                   "to 21.5)"),
+        Comparison("b", 2.5, 3.0, "deg", "", "", ONE_SEED)])
+    page = render_report([StudyOutcome("demo", "ok", 1.0, section=section)], {"quick": True},
+                         root=tmp_path)
+    rows = [CELL.findall(r) for r in ROW.findall(COMPARISONS.search(page).group(1))][1:]
+    assert "SD over 3 seeds" in rows[0][1] and "13.3 to 21.5" in text_of(rows[0][1])
+    assert "one-seed" in rows[1][1] and "not estimated" in text_of(rows[1][1])
 
 
 def test_differences_are_computed_from_the_numbers():
@@ -128,6 +223,19 @@ def test_the_quick_report_has_no_internal_reference_uncaptioned_figure_or_empty_
     assert len(FIGURE.findall(page)) >= 10 and len(COMPARISONS.findall(page)) >= 3
     found = problems(page)
     assert not found, "\n".join(found)
+
+
+def test_the_quick_report_gives_the_spread_over_seeds_of_the_simulated_studies(quick_report):
+    page = (quick_report / "index.html").read_text(encoding="utf-8")
+    for key in ("reaching", "drawing", "wrist"):
+        section = page[page.index(f'<section id="{key}">'):]
+        section = section[:section.index("</section>")]
+        seeds = [int(n) for n in re.findall(r"SD over (\d+) seeds", section)]
+        assert seeds and max(seeds) >= 3, f"{key}: no number with its spread over seeds"
+    # the drawing study's Fig 8 row: mean over the seeds, its SD and range beside it
+    drawing = page[page.index('<section id="drawing">'):]
+    row = next(r for r in ROW.findall(drawing) if "180 deg out of phase" in r)
+    assert re.search(r"± [\d.]+ \(SD over [3-9] seeds; min to max", text_of(row))
 
 
 def test_the_quick_report_summary_lists_what_is_not_reproduced_and_why(quick_report):

@@ -16,12 +16,9 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
-from .section import AGREEMENT_TOLERANCE, compare, has_paper_value
+from .section import AGREEMENT_TOLERANCE, ONE_SEED, compare, has_paper_value
 
-__all__ = ["render_report", "format_value", "difference", "QUICK_NOISE_NOTE"]
-
-#: Shown beside each number of a quick run that comes from a small random sample.
-QUICK_NOISE_NOTE = "quick run, single seed: noisy"
+__all__ = ["render_report", "format_value", "difference"]
 
 _CSS = """
 body { font: 15px/1.5 system-ui, sans-serif; margin: 0 auto; max-width: 1100px;
@@ -46,7 +43,8 @@ figure.wide { grid-column: 1 / -1; }
 .missing { background: #fff8e5; border: 1px solid #e7c66b; padding: 0.5em 1em; }
 .verdict-reproduced { color: #1a7f37; } .verdict-not-reproduced { color: #cf222e; }
 .verdict-differs { color: #9a6700; }
-.noisy { display: block; color: #9a6700; font-size: 11.5px; }
+.spread { display: block; color: #57606a; font-size: 11.5px; }
+.spread.one-seed { color: #9a6700; }
 .constant { color: #555; font-size: 13px; margin: 0.3em 0; }
 table.comparisons { width: 100%; }
 table.comparisons td.num { white-space: normal; min-width: 5em; }
@@ -99,13 +97,16 @@ def _status_class(status: str) -> str:
     return "status-" + status.replace(" ", "-")
 
 
-def _is_exact(ours: Any, paper: Any) -> bool:
-    """Ours equals the paper's number exactly (a closed form: not noisy)."""
-    return (isinstance(ours, int | float) and isinstance(paper, int | float)
-            and float(ours) == float(paper))
+def _spread_html(c) -> str:
+    """The spread of our number over seeds (or its one-seed warning), under the number."""
+    spread = getattr(c, "spread", "")
+    if not spread:
+        return ""
+    kind = "spread one-seed" if spread == ONE_SEED else "spread"
+    return f'<span class="{kind}">{_esc(spread)}</span>'
 
 
-def _comparisons_table(section, quick: bool = False) -> str:
+def _comparisons_table(section) -> str:
     if not section.comparisons:
         return ""
     rows = []
@@ -113,8 +114,7 @@ def _comparisons_table(section, quick: bool = False) -> str:
         diff, verdict = compare(c.ours, c.paper)
         if has_paper_value(c.paper) and not diff:
             diff = "not comparable as numbers"
-        noisy = (f'<span class="noisy">{QUICK_NOISE_NOTE}</span>'
-                 if quick and verdict and not _is_exact(c.ours, c.paper) else "")
+        noisy = _spread_html(c)
         why = c.note or ("not explained yet" if verdict in ("differs", "not reproduced") else "")
         verdict_html = (f'<br><span class="verdict-{verdict.replace(" ", "-")}">'
                         f"{_esc(verdict)}</span>" if verdict else "")
@@ -217,7 +217,7 @@ def _table_preview(root: Path, rel: Path) -> str:
     )
 
 
-def _section_html(outcome, root: Path, quick: bool = False) -> str:
+def _section_html(outcome, root: Path) -> str:
     key = _esc(outcome.key)
     section = outcome.section
     title = _esc(section.title if section else outcome.key.capitalize())
@@ -243,7 +243,7 @@ def _section_html(outcome, root: Path, quick: bool = False) -> str:
         parts.append(f"<p>{_esc(outcome.error)}</p>")
     if section is not None:
         parts.append(f"<p>{_esc(section.summary)}</p>")
-        parts.append(_comparisons_table(section, quick))
+        parts.append(_comparisons_table(section))
         if section.figures:
             parts.append("<div class='figures'>")
             for rel, caption in section.figures:
@@ -322,7 +322,7 @@ def render_report(outcomes: Sequence, meta: dict, root: Path | None = None) -> s
         f"<th>Paper comparisons</th></tr>{rows}</table>"
     )
     quick = bool(meta.get("quick"))
-    body = "\n".join(_section_html(o, root, quick) for o in outcomes)
+    body = "\n".join(_section_html(o, root) for o in outcomes)
     return (head + _data_block(meta) + _summary_block(outcomes, quick) + body
             + "</body></html>\n")
 
@@ -367,8 +367,9 @@ def _summary_block(outcomes: Sequence, quick: bool) -> str:
                 groups[verdict].append(label)
             else:
                 why = c.note.strip() or "not explained yet"
+                spread = f" ({_esc(c.spread)})" if getattr(c, "spread", "") else ""
                 groups[verdict].append(
-                    f"{label}: ours {_esc(format_value(c.ours))} {_esc(c.unit)}, paper "
+                    f"{label}: ours {_esc(format_value(c.ours))} {_esc(c.unit)}{spread}, paper "
                     f"{_esc(format_value(c.paper))} ({_esc(diff)}). Why: {_esc(why)}")
     total = sum(len(v) for v in groups.values())
     missing = [o for o in outcomes if o.status in ("failed", "not available")]
@@ -384,12 +385,18 @@ def _summary_block(outcomes: Sequence, quick: bool) -> str:
         f"</b> (outside the paper's bound or range); {qualitative} further rows compare "
         "with a statement of the paper, not a number.</p>"
     ]
+    items.append(
+        "<p><b>Numbers from random draws</b> (simulated subjects, draws of the simulation, "
+        "sensor noise) are the mean over several seeds where the run afforded it, with their "
+        "spread under the number: &plusmn; the SD over the seeds and their min to max; the "
+        "verdict is on the mean. Where a run drew one sample only, the cell says "
+        f"<span class='verdict-differs'>{_esc(ONE_SEED)}</span>: such a number moves "
+        "between seeds, so a verdict near its limit may flip.</p>")
     if quick:
         items.append(
-            "<p><b>Quick run</b>: every study ran small, at one seed. Numbers from random "
-            f"samples are marked <span class='verdict-differs'>{QUICK_NOISE_NOTE}</span>; "
-            "they move between seeds, so a verdict near its limit may flip. The default-size run "
-            "(<code>armposture reproduce</code>) gives the numbers to cite.</p>")
+            "<p><b>Quick run</b>: every study ran small (fewer subjects, draws, trials and "
+            "seeds). The default-size run (<code>armposture reproduce</code>) gives the "
+            "numbers to cite.</p>")
     if groups["not reproduced"]:
         items.append("<p><b>Not reproduced, and why:</b></p><ul>" + "".join(
             f"<li>{x}</li>" for x in groups["not reproduced"]) + "</ul>")

@@ -13,16 +13,38 @@ import re
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, Protocol
 
 if TYPE_CHECKING:
     from ..kinematics import Arm
 
-__all__ = ["Comparison", "Section", "Progress", "PostureScene", "PaperValue",
-           "AGREEMENT_TOLERANCE", "paper_values", "our_values", "has_paper_value", "compare"]
+__all__ = ["Comparison", "Section", "Progress", "ReportSection", "PostureScene", "PaperValue",
+           "AGREEMENT_TOLERANCE", "ONE_SEED", "over_seeds", "paper_values", "our_values",
+           "has_paper_value", "compare"]
 
 #: A progress callback: called with a short message as a study advances.
 Progress = Callable[[str], None]
+
+
+class ReportSection(Protocol):
+    """What every study module exposes as ``report_section`` (its arguments, once)."""
+
+    def __call__(self, out_dir: Path, *, quick: bool,
+                 progress: Progress | None = None) -> Section:
+        """Run the study and return its part of the report.
+
+        Args:
+            out_dir: the study's own folder inside the report (created by the caller);
+                every figure (PNG) and table (CSV, JSON) of the study is written there.
+            quick: the small version (a few seconds: fewer draws, subjects, trials and
+                seeds), for ``armposture reproduce --quick``.
+            progress: called with short messages as the study advances (a count such
+                as ``"12/40"`` moves the report's progress bar); None runs silently.
+
+        Returns:
+            The study's :class:`Section`: figures, tables, paper comparisons, metrics.
+        """
+        ...
 
 
 @dataclass(frozen=True)
@@ -37,6 +59,11 @@ class Comparison:
         unit: unit of both values, for example ``"deg"``.
         note: why they differ, or under which assumption they agree.
         source: where the paper gives it, for example ``"004 Fig 12"``.
+        spread: how ``ours`` varies where it comes from random draws: the spread over
+            seeds of :func:`over_seeds` (``"± 3.1 (SD over 5 seeds; min to max 13.3 to
+            21.5)"``), another named spread (``"min to max over the 12 trials ..."``),
+            or :data:`ONE_SEED` where the run drew one sample only; ``""`` for a number
+            without randomness (a closed form, real recordings).
     """
 
     quantity: str
@@ -45,6 +72,66 @@ class Comparison:
     unit: str = ""
     note: str = ""
     source: str = ""
+    spread: str = ""
+
+
+#: The spread cell of a number from one random draw only (its spread not estimated).
+ONE_SEED = "one seed: from random draws, its spread over seeds not estimated in this run"
+
+
+def _mean_text(x: float, digits: int) -> str:
+    return f"{x:.{digits}f}"
+
+
+def over_seeds(values: Any, *, digits: int = 1) -> tuple[float | str, str]:
+    """Our value over seeds: the mean (the ``ours`` cell) and its spread.
+
+    Args:
+        values: one value per seed, shape ``(n_seeds,)``, or for a cell of several
+            ``" / "`` parts one value per seed and part, shape ``(n_seeds, n_parts)``;
+            finite numbers, at least one seed.
+        digits: decimals of the numbers shown.
+
+    Returns:
+        ``(ours, spread)``. ``ours`` is the mean over the seeds (a float rounded to
+        ``digits`` for one part, ``"m1 / m2"`` text for several); ``spread`` says
+        ``"± SD (SD over n seeds; min to max lo to hi)"`` (per part, ``" / "``
+        separated; the SD with ``ddof=1``), or :data:`ONE_SEED` for one seed.
+
+    Raises:
+        InputError: no seed, a ragged or non-finite ``values``.
+
+    Example:
+        >>> over_seeds([13.3, 21.5, 17.0])
+        (17.3, '± 4.1 (SD over 3 seeds; min to max 13.3 to 21.5)')
+    """
+    import numpy as np
+
+    from ..exceptions import InputError
+
+    try:
+        v = np.asarray(values, dtype=float)
+    except (TypeError, ValueError) as exc:
+        raise InputError(f"values must be numbers per seed (and part): {exc}") from None
+    parts = v.ndim == 2
+    if v.ndim == 1:
+        v = v[:, None]
+    if v.ndim != 2 or v.shape[0] < 1 or v.shape[1] < 1 or not np.all(np.isfinite(v)):
+        raise InputError(f"values must be finite numbers, shape (n_seeds,) or (n_seeds, "
+                         f"n_parts) with n_seeds >= 1, got shape {np.shape(values)}")
+    mean = v.mean(axis=0)
+    ours: float | str = (" / ".join(_mean_text(m, digits) for m in mean) if parts
+                         else round(float(mean[0]), digits))
+    n = v.shape[0]
+    if n == 1:
+        return ours, ONE_SEED
+    sd = v.std(axis=0, ddof=1)
+    lo, hi = v.min(axis=0), v.max(axis=0)
+    spread = (" / ".join(f"± {_mean_text(x, digits)}" for x in sd)
+              + f" (SD over {n} seeds; min to max "
+              + " / ".join(f"{_mean_text(a, digits)} to {_mean_text(b, digits)}"
+                           for a, b in zip(lo, hi, strict=True)) + ")")
+    return ours, spread
 
 
 @dataclass

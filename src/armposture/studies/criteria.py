@@ -211,15 +211,12 @@ def _csv(path: Path, header: list[str], rows) -> Path:
 
 
 def report_section(out_dir: Path, *, quick: bool, progress: Progress | None = None) -> Section:
-    """Run the criteria study, write its figures and tables, return the section.
+    """The criteria study as a report section.
 
-    Args:
-        out_dir: folder for the PNG figures and CSV tables.
-        quick: a small version (a few seconds).
-        progress: called with short messages.
-
-    Returns:
-        The :class:`~armposture.report.Section`.
+    Criterion I closed form against brute force, the mirror elbow, Criterion II greedy
+    against the trajectory optimum and the symbolic dynamics; a
+    :class:`~armposture.report.section.ReportSection` (its arguments are documented
+    there).
     """
     from .. import load_exo_ul7
     from ..criteria.symbolic_dynamics import SymbolicArm, check_against_pinocchio

@@ -8,7 +8,7 @@ and of the inverse, from requested figures to EXO-UL7 joint trajectories
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -26,7 +26,6 @@ from ..drawing.kinematics import fit_power_law, fit_speed_curvature
 from ..drawing.simulation import (
     RandomRanges,
     SimulationResult,
-    fig8_mean_abs_elevation_deg,
     simulate,
 )
 from ..drawing.sinusoids import wrist_trajectory
@@ -40,13 +39,15 @@ from ..drawing.statistics import (
 )
 from ..exceptions import ArmPostureError
 from ..kinematics.angles import wrap_angle
-from ..report.section import Comparison, Progress, Section
+from ..report.section import Comparison, Progress, Section, over_seeds
 from ._output import pyplot, save_figure, write_json
 from ._output import write_csv as _write_table
 
 __all__ = [
     "PAPER_FIG8_DEG",
     "CENTRES",
+    "N_SEEDS_QUICK",
+    "N_SEEDS_DEFAULT",
     "InverseStudy",
     "StudyResult",
     "correlations",
@@ -82,11 +83,32 @@ def plot_fig8(result: SimulationResult, path: Path) -> Path:
     return save_figure(fig, path)
 
 
+def _panels_by_lag(lags: Sequence[float], draw: Callable[[Any, float], Any], *,
+                   figsize: tuple[float, float], stacked: bool = False
+                   ) -> tuple[Any, Any, list[Any]]:
+    """A figure of one panel per lag, each drawn by ``draw(ax, lag)``.
+
+    Args:
+        lags: the lag [deg] of each panel, in order.
+        draw: draws one panel; what it returns is kept (a contour set, say).
+        figsize: figure size [inch].
+        stacked: panels one above the other (shared x axis) instead of side by side
+            (shared y axis).
+
+    Returns:
+        ``(figure, axes, [what draw returned, per panel])``.
+    """
+    plt = pyplot()
+    shape, share = ((len(lags), 1), {"sharex": True}) if stacked else ((1, len(lags)),
+                                                                        {"sharey": True})
+    fig, axes = plt.subplots(*shape, figsize=figsize, **share)
+    return fig, axes, [draw(ax, lag) for ax, lag in zip(axes, lags, strict=True)]
+
+
 def plot_fig9(result: SimulationResult, path: Path) -> Path:
     """Fig 9: contour maps of mean ``|chi|`` over the yaw lags; PNG at ``path``."""
-    plt = pyplot()
-    fig, axes = plt.subplots(1, 2, figsize=(10, 4.3), sharey=True)
-    for ax, d2 in zip(axes, (180.0, 120.0), strict=True):
+
+    def panel(ax: Any, d2: float) -> Any:
         m = fig9_maps(result, d2)
         ph = np.append(m["phases_deg"], 360.0)  # periodic: repeat the first lag at 360
         z = m["mean_abs_azimuth_deg"]
@@ -97,17 +119,19 @@ def plot_fig9(result: SimulationResult, path: Path) -> Path:
         ax.plot([0, 360], [0, 360], "w--", lw=0.8)
         ax.set_xlabel("lag of eta behind theta, delta1 [deg]")
         ax.set_title(f"beta lags theta by {d2:.0f} deg")
+        return cs
+
+    fig, axes, contours = _panels_by_lag((180.0, 120.0), panel, figsize=(10, 4.3))
     axes[0].set_ylabel("lag of alpha behind theta, delta3 [deg]")
-    fig.colorbar(cs, ax=axes, label="mean |azimuth chi| [deg]")
+    fig.colorbar(contours[-1], ax=axes, label="mean |azimuth chi| [deg]")
     fig.suptitle("Fig 9: azimuth against the yaw phases (0 = frontal, 90 = sagittal)")
     return save_figure(fig, path)
 
 
 def plot_fig10(result: SimulationResult, path: Path) -> Path:
     """Fig 10: axial mean and SD of ``chi`` against ``delta1``; PNG at ``path``."""
-    plt = pyplot()
-    fig, axes = plt.subplots(2, 1, figsize=(5.5, 6), sharex=True)
-    for ax, d3 in zip(axes, (60.0, 240.0), strict=True):
+
+    def panel(ax: Any, d3: float) -> None:
         c = fig10_curves(result, d3)
         ax.errorbar(c["delta1_deg"], c["axial_mean_azimuth_deg"], yerr=c["axial_sd_azimuth_deg"],
                     fmt="o-", capsize=3, label="axial mean +- SD")
@@ -116,6 +140,8 @@ def plot_fig10(result: SimulationResult, path: Path) -> Path:
         ax.set_ylabel("azimuth chi [deg]")
         ax.set_ylim(-95, 95)
         ax.set_title(f"alpha lags theta by {d3:.0f} deg, beta by 180 deg")
+
+    fig, axes, _ = _panels_by_lag((60.0, 240.0), panel, figsize=(5.5, 6), stacked=True)
     axes[0].legend()
     axes[1].set_xlabel("lag of eta behind theta, delta1 [deg]")
     axes[1].set_xticks(range(0, 361, 60))
@@ -124,9 +150,8 @@ def plot_fig10(result: SimulationResult, path: Path) -> Path:
 
 def plot_fig11(result: SimulationResult, path: Path) -> Path:
     """Fig 11: mean slant against ``delta3`` for four lags of ``eta``; PNG at ``path``."""
-    plt = pyplot()
-    fig, axes = plt.subplots(1, 2, figsize=(10, 4), sharey=True)
-    for ax, d2 in zip(axes, (180.0, 0.0), strict=True):
+
+    def panel(ax: Any, d2: float) -> None:
         c = fig11_curves(result, delta2_deg=d2)
         d3 = np.asarray(c["delta3_deg"], float)
         rule = d3 - 180.0  # the paper's rule sigma = delta3 - 180 deg
@@ -143,6 +168,8 @@ def plot_fig11(result: SimulationResult, path: Path) -> Path:
         ax.set_xlabel("lag of alpha behind theta, delta3 [deg]")
         ax.set_title(f"beta lags theta by {d2:.0f} deg")
         ax.set_xticks(range(0, 361, 60))
+
+    fig, axes, _ = _panels_by_lag((180.0, 0.0), panel, figsize=(10, 4))
     axes[0].set_ylabel("circular mean slant sigma [deg]")
     for ax in axes:
         ax.plot([0, 360], [-180, 180], "k:", lw=0.8, label="paper's rule sigma = delta3 - 180")
@@ -159,21 +186,73 @@ def write_csv(path: Path, header: Sequence[str], rows: Sequence[Sequence[Any]]) 
     return _write_table(path, rows, header, float_format=".6g")
 
 
+#: Seeds of the simulation over which the report gives its statistics (mean, SD and
+#: min to max, from the study's seed on): in a quick run (20 draws on a 30-degree
+#: grid, a fraction of a second a seed) and at the default size (100 draws on 15
+#: degrees, seconds a seed).
+N_SEEDS_QUICK, N_SEEDS_DEFAULT = 5, 4
+
+#: The numbers of the report's comparison rows that come from the random draws: each
+#: is computed for every seed (``StudyResult.per_seed``).
+SEED_KEYS: tuple[str, ...] = (
+    "fig8_mean_abs_elevation_out_of_phase_deg", "fig8_mean_abs_elevation_in_phase_deg",
+    "power_law_beta_vetted_simulated_median", "power_law_beta_legacy_simulated_median",
+    "fig9_same_sign_mean_abs_azimuth_out_of_phase_deg",
+    "fig9_opposite_sign_mean_abs_azimuth_out_of_phase_deg",
+    "fig9_r_out_of_phase", "fig9_r_lag120",
+    "fig10_alpha60_in_phase_mean_abs_azimuth_deg",
+    "fig10_alpha60_out_of_phase_mean_abs_azimuth_deg",
+    "fig11_r_out_of_phase", "fig11_r_in_phase",
+    "fig11_rms_residual_out_of_phase_deg", "fig11_rms_residual_in_phase_deg",
+    "fig11_eta_spread_out_of_phase_deg", "fig11_eta_spread_in_phase_deg",
+)
+
+
+#: Caption of each figure of the simulation (what it shows and what to look at).
+FIGURE_CAPTIONS: dict[str, str] = {
+    "drawing_fig8_elevation.png": (
+        "Fig 8: mean and SD (error bars) of the planar elevation |Psi| against the lag of "
+        "beta behind theta; red squares: the paper's 17 deg (out of phase, 180) and 49 deg "
+        "(in phase, 0 and 360). Look for a minimum at 180 deg. The figures show the first "
+        "seed; the comparison rows give the mean over the seeds."),
+    "drawing_fig9_azimuth_maps.png": (
+        "Fig 9: mean azimuth |chi| (colour, 0 = frontal plane, 90 = sagittal) over the lags "
+        "of eta and alpha behind theta; beta lagging 180 (left) and 120 deg (right). White "
+        "lines: the 20, 45 and 70 deg contours; dashed: equal lags. Look for low |chi| "
+        "where the two yaw lags are in the same half-cycle."),
+    "drawing_fig10_azimuth.png": (
+        "Fig 10: azimuth chi (axial mean +- SD, blue; mean |chi|, black dots) against the "
+        "lag of eta behind theta, alpha lagging 60 (top) and 240 deg (bottom); the red "
+        "vertical line marks eta in phase with alpha, where the plane is most frontal."),
+    "drawing_fig11_slant.png": (
+        "Fig 11: circular mean slant sigma against the lag of alpha, for eta lags 0, 60, "
+        "120, 180 deg; beta out of phase (left) and in phase (right). Dotted: the paper's "
+        "rule sigma = delta3 - 180 deg. Slant is an angle: each curve is unwrapped along "
+        "delta3 (no 360-deg jumps) and moved by whole turns to lie nearest the rule, so "
+        "values beyond +-180 deg are the same planes as 360 deg lower or higher."),
+}
+
+
 @dataclass
 class StudyResult:
     """Everything the study wrote and measured.
 
     Attributes:
-        metrics: numbers of :func:`correlations` plus the run settings.
+        metrics: numbers of :func:`correlations` plus the run settings (of the first
+            seed), and the mean and SD over the seeds of each of :data:`SEED_KEYS`
+            (``<key>_seed_mean``, ``<key>_seed_sd``).
         figures: PNG paths with captions.
         tables: caption to CSV/JSON path.
         ranges_deg: the random ranges used [deg].
+        per_seed: for every seed (the first is the study's), the numbers of
+            :data:`SEED_KEYS`.
     """
 
     metrics: dict[str, float]
     figures: list[tuple[Path, str]] = field(default_factory=list)
     tables: dict[str, Path] = field(default_factory=dict)
     ranges_deg: Mapping[str, tuple[float, float]] = field(default_factory=dict)
+    per_seed: list[dict[str, float]] = field(default_factory=list)
 
 
 def run_study(
@@ -186,10 +265,14 @@ def run_study(
 ) -> StudyResult:
     """Run the simulation study and write its figures and tables in ``out_dir``.
 
+    The figures and tables are those of ``seed``; the statistics of the comparison rows
+    (:data:`SEED_KEYS`) are also computed for the next seeds (:data:`N_SEEDS_QUICK` or
+    :data:`N_SEEDS_DEFAULT` seeds in all), for their spread.
+
     Args:
         out_dir: output folder (created).
         quick: 20 draws on a 30 degree phase grid instead of 100 on 15 degrees.
-        seed: seed of the random draws.
+        seed: seed of the random draws (the first seed).
         ranges: random ranges (default :data:`~.simulation.PAPER_RANGES_DEG`).
         progress: called with short messages.
 
@@ -206,27 +289,10 @@ def run_study(
     metrics.update({"draws": float(draws), "phase_step_deg": step, "seed": float(seed)})
     say("drawing: figures and tables")
     sr = StudyResult(metrics, ranges_deg=result.ranges.degrees())
-    sr.figures = [
-        (plot_fig8(result, out_dir / "drawing_fig8_elevation.png"),
-         "Fig 8: mean and SD (error bars) of the planar elevation |Psi| against the lag of "
-         "beta behind theta; red squares: the paper's 17 deg (out of phase, 180) and 49 deg "
-         "(in phase, 0 and 360). Look for a minimum at 180 deg."),
-        (plot_fig9(result, out_dir / "drawing_fig9_azimuth_maps.png"),
-         "Fig 9: mean azimuth |chi| (colour, 0 = frontal plane, 90 = sagittal) over the lags "
-         "of eta and alpha behind theta; beta lagging 180 (left) and 120 deg (right). White "
-         "lines: the 20, 45 and 70 deg contours; dashed: equal lags. Look for low |chi| "
-         "where the two yaw lags are in the same half-cycle."),
-        (plot_fig10(result, out_dir / "drawing_fig10_azimuth.png"),
-         "Fig 10: azimuth chi (axial mean +- SD, blue; mean |chi|, black dots) against the "
-         "lag of eta behind theta, alpha lagging 60 (top) and 240 deg (bottom); the red "
-         "vertical line marks eta in phase with alpha, where the plane is most frontal."),
-        (plot_fig11(result, out_dir / "drawing_fig11_slant.png"),
-         "Fig 11: circular mean slant sigma against the lag of alpha, for eta lags 0, 60, "
-         "120, 180 deg; beta out of phase (left) and in phase (right). Dotted: the paper's "
-         "rule sigma = delta3 - 180 deg. Slant is an angle: each curve is unwrapped along "
-         "delta3 (no 360-deg jumps) and moved by whole turns to lie nearest the rule, so "
-         "values beyond +-180 deg are the same planes as 360 deg lower or higher."),
-    ]
+    plots = ((plot_fig8, "drawing_fig8_elevation.png"),
+             (plot_fig9, "drawing_fig9_azimuth_maps.png"),
+             (plot_fig10, "drawing_fig10_azimuth.png"), (plot_fig11, "drawing_fig11_slant.png"))
+    sr.figures = [(plot(result, out_dir / name), FIGURE_CAPTIONS[name]) for plot, name in plots]
     f8 = fig8_statistics(result)
     sr.tables["Fig 8: |Psi| against delta2"] = write_csv(
         out_dir / "drawing_fig8.csv",
@@ -266,24 +332,67 @@ def run_study(
     sr.tables["random ranges"] = write_csv(
         out_dir / "drawing_ranges.csv", ["parameter", "low_deg", "high_deg"],
         [[k, lo, hi] for k, (lo, hi) in sr.ranges_deg.items()])
-    # Fig 8 over more seeds (the spread of the statistic the ranges were chosen for).
-    seeds = [seed + k for k in range(2 if quick else 4)]
-    say(f"drawing: Fig 8 over seeds {seeds}")
-    f8s = [fig8_mean_abs_elevation_deg(result)] + [
-        fig8_mean_abs_elevation_deg(simulate(ranges, draws=draws, seed=s, step_deg=step))
-        for s in seeds[1:]]
-    for i, tag in enumerate(("out_of_phase", "in_phase")):
-        metrics[f"fig8_{tag}_seed_min_deg"] = float(min(v[i] for v in f8s))
-        metrics[f"fig8_{tag}_seed_max_deg"] = float(max(v[i] for v in f8s))
-    sr.tables["Fig 8 over seeds"] = write_csv(
-        out_dir / "drawing_fig8_seeds.csv",
-        ["seed", "mean_abs_elevation_out_of_phase_deg", "mean_abs_elevation_in_phase_deg"],
-        [[s, o, i] for s, (o, i) in zip(seeds, f8s, strict=True)])
     say("drawing: power-law exponent, legacy and vetted fits")
-    metrics.update(power_law_exponents(result, n=20 if quick else 100, seed=seed))
+    fits = 20 if quick else 100
+    metrics.update(power_law_exponents(result, n=fits, seed=seed))
+    # The statistics of the report's rows over more seeds (their spread).
+    seeds = [seed + k for k in range(N_SEEDS_QUICK if quick else N_SEEDS_DEFAULT)]
+    say(f"drawing: the statistics over seeds {seeds[0]}-{seeds[-1]}")
+    sr.per_seed = [{k: float(metrics[k]) for k in SEED_KEYS}]
+    for s in seeds[1:]:
+        other = simulate(ranges, draws=draws, seed=s, step_deg=step)
+        m_s = {**correlations(other),
+               **simulated_power_law(other, n=fits, rng=np.random.default_rng([s, 15]))}
+        sr.per_seed.append({k: float(m_s[k]) for k in SEED_KEYS})
+    for tag in ("out_of_phase", "in_phase"):
+        fig8 = [m_s[f"fig8_mean_abs_elevation_{tag}_deg"] for m_s in sr.per_seed]
+        metrics[f"fig8_{tag}_seed_min_deg"] = float(min(fig8))
+        metrics[f"fig8_{tag}_seed_max_deg"] = float(max(fig8))
+    for name in SEED_KEYS:
+        over = np.array([m_s[name] for m_s in sr.per_seed])
+        metrics[f"{name}_seed_mean"] = float(over.mean())
+        metrics[f"{name}_seed_sd"] = float(over.std(ddof=1)) if len(over) > 1 else 0.0
+    metrics["seeds"] = float(len(seeds))
+    sr.tables["the report's statistics over seeds"] = write_csv(
+        out_dir / "drawing_seeds.csv", ["seed", *SEED_KEYS],
+        [[s, *(m_s[k] for k in SEED_KEYS)] for s, m_s in zip(seeds, sr.per_seed,
+                                                             strict=True)])
     sr.tables["study metrics (JSON)"] = write_json(
         out_dir / "drawing_metrics.json", {"metrics": metrics, "ranges_deg": sr.ranges_deg})
     return sr
+
+
+def simulated_power_law(result: SimulationResult, *, n: int,
+                        rng: np.random.Generator) -> dict[str, float]:
+    """The power-law exponent ``beta`` of ``n`` simulated drawings, both fits.
+
+    The drawings have beta and theta 180 deg out of phase and random yaw lags and
+    draws (from ``rng``), noise-free, 256 samples per cycle; see
+    :func:`power_law_exponents`.
+
+    Returns:
+        ``power_law_beta_{legacy,vetted}_simulated_{median,sd}`` and
+        ``power_law_simulated_fitted`` (drawings with an exponent).
+    """
+    i180 = int(np.argmin(np.abs(np.rad2deg(result.phases) - 180.0)))
+    t = np.linspace(0.0, 1.0, 256, endpoint=False)
+    leg, vet = [], []
+    shape = result.elevation.shape
+    for _ in range(n):
+        i1, i3, k = (int(rng.integers(0, m)) for m in (shape[0], shape[2], shape[3]))
+        if result.degenerate[i1, i180, i3, k]:
+            continue
+        pos = wrist_trajectory(result.sinusoids(i1, i180, i3, k), t, 1.0, 1.0, 1.0)
+        try:
+            leg.append(1.0 - fit_power_law(t, pos).exponent)
+            vet.append(fit_speed_curvature(t, pos).beta)
+        except ArmPostureError:  # a straight or circular path: no exponent
+            continue
+    return {"power_law_beta_legacy_simulated_median": float(np.median(leg)),
+            "power_law_beta_vetted_simulated_median": float(np.median(vet)),
+            "power_law_beta_legacy_simulated_sd": float(np.std(leg)),
+            "power_law_beta_vetted_simulated_sd": float(np.std(vet)),
+            "power_law_simulated_fitted": float(len(vet))}
 
 
 def power_law_exponents(result: SimulationResult, *, n: int = 100,
@@ -301,30 +410,13 @@ def power_law_exponents(result: SimulationResult, *, n: int = 100,
     vetted one).
 
     Returns:
-        ``power_law_beta_*`` medians and SDs, and the ellipse's means.
+        ``power_law_beta_*`` medians and SDs (:func:`simulated_power_law`), and the
+        ellipse's means and SDs over the noise draws.
     """
     from scipy.signal import butter, filtfilt
 
     rng = np.random.default_rng([seed, 15])
-    i180 = int(np.argmin(np.abs(np.rad2deg(result.phases) - 180.0)))
-    t = np.linspace(0.0, 1.0, 256, endpoint=False)
-    leg, vet = [], []
-    shape = result.elevation.shape
-    for _ in range(n):
-        i1, i3, k = (int(rng.integers(0, m)) for m in (shape[0], shape[2], shape[3]))
-        if result.degenerate[i1, i180, i3, k]:
-            continue
-        pos = wrist_trajectory(result.sinusoids(i1, i180, i3, k), t, 1.0, 1.0, 1.0)
-        try:
-            leg.append(1.0 - fit_power_law(t, pos).exponent)
-            vet.append(fit_speed_curvature(t, pos).beta)
-        except ArmPostureError:  # a straight or circular path: no exponent
-            continue
-    out = {"power_law_beta_legacy_simulated_median": float(np.median(leg)),
-           "power_law_beta_vetted_simulated_median": float(np.median(vet)),
-           "power_law_beta_legacy_simulated_sd": float(np.std(leg)),
-           "power_law_beta_vetted_simulated_sd": float(np.std(vet)),
-           "power_law_simulated_fitted": float(len(vet))}
+    out = simulated_power_law(result, n=n, rng=rng)
     w = 2 * np.pi / 1.22
     te = np.arange(0.0, 5 * 1.22, 0.01)
     ell = np.stack([1.2 / w * np.cos(w * te), 0.4 / w * np.sin(w * te), 0 * te], axis=1)
@@ -339,83 +431,116 @@ def power_law_exponents(result: SimulationResult, *, n: int = 100,
         vet_n.append(fit_speed_curvature(te, noisy, derivatives="savgol").beta)
     out["power_law_beta_legacy_paper_ellipse_1mm"] = float(np.mean(leg_n))
     out["power_law_beta_vetted_paper_ellipse_1mm"] = float(np.mean(vet_n))
+    out["power_law_beta_legacy_paper_ellipse_1mm_sd"] = float(np.std(leg_n, ddof=1))
+    out["power_law_beta_vetted_paper_ellipse_1mm_sd"] = float(np.std(vet_n, ddof=1))
     return out
 
 
-def _comparisons(m: Mapping[str, float], ranges_deg: Mapping[str, tuple[float, float]]) -> list[
-        Comparison]:
+def _over_seeds(per_seed: Sequence[Mapping[str, float]], keys: Sequence[str], digits: int,
+                sign: float = 1.0) -> tuple[float | str, str]:
+    """The ``ours`` cell and its spread over the seeds, for one or more metrics."""
+    values = [[sign * m[k] for k in keys] for m in per_seed]
+    return over_seeds(values if len(keys) > 1 else [v[0] for v in values], digits=digits)
+
+
+def _comparisons(m: Mapping[str, float], ranges_deg: Mapping[str, tuple[float, float]],
+                 per_seed: Sequence[Mapping[str, float]]) -> list[Comparison]:
+    """The simulation's rows: each number the mean over the seeds, with its spread."""
     rng_txt = ", ".join(f"{k} {lo:g}..{hi:g}" for k, (lo, hi) in ranges_deg.items())
+    ranges_why = (
+        "the paper's table of the random ranges is missing from its text (only the 17 "
+        "and 49 deg survive), so the ranges are ours, chosen to encompass its "
+        f"experimental values (Figs 3, 5, Table 1): {rng_txt} deg; mean |Psi| follows the "
+        "elevation amplitudes theta1, beta1 and the mean beta0, so other ranges move it")
+    quadrant_why = (
+        "the paper states the limits of the Appendix (A2: planes frontal or sagittal for "
+        "small yaw amplitudes); ours is the mean over the whole quadrant and over the "
+        "random draws, where lags near the quadrant's edges (sin delta near 0) and the "
+        "random yaw means eta0, alpha0 give planes in between, so the mean cannot reach "
+        "0 or 90")
+
+    def row(quantity: str, keys: Sequence[str], digits: int, paper: float | str, unit: str,
+            note: str, source: str, sign: float = 1.0) -> Comparison:
+        ours, spread = _over_seeds(per_seed, keys, digits, sign)
+        return Comparison(quantity, ours, paper, unit, note, source, spread)
+
     return [
-        Comparison("mean |Psi|, beta and theta 180 deg out of phase",
-                   round(m["fig8_mean_abs_elevation_out_of_phase_deg"], 1), 17.0, "deg",
-                   f"random ranges (deg; the paper's table is lost): {rng_txt}", "002 Fig 8"),
-        Comparison("mean |Psi|, beta and theta in phase",
-                   round(m["fig8_mean_abs_elevation_in_phase_deg"], 1), 49.0, "deg",
-                   "same ranges", "002 Fig 8"),
-        Comparison("mean |Psi| out of phase / in phase, range over seeds",
-                   f"{m['fig8_out_of_phase_seed_min_deg']:.1f}-"
-                   f"{m['fig8_out_of_phase_seed_max_deg']:.1f} / "
-                   f"{m['fig8_in_phase_seed_min_deg']:.1f}-{m['fig8_in_phase_seed_max_deg']:.1f}",
-                   "17 / 49 (target 17 +- 2 / 49 +- 4)", "deg",
-                   "drawing_fig8_seeds.csv; elevation amplitudes 10-35, yaw 3-25 deg",
-                   "002 Fig 8"),
-        Comparison("power-law beta (v ~ kappa^-beta), simulated drawings, vetted / legacy fit",
-                   f"{m['power_law_beta_vetted_simulated_median']:.3f} / "
-                   f"{m['power_law_beta_legacy_simulated_median']:.3f}", "1/3 (2/3 law)", "",
-                   f"median of {int(m['power_law_simulated_fitted'])} motions, beta 180 deg; "
-                   "vetted: v on kappa, bisquare IRLS (Fraser et al. 2025); legacy: log omega "
-                   "on log kappa", "002 eq 1"),
+        row("mean |Psi|, beta and theta 180 deg out of phase",
+            ["fig8_mean_abs_elevation_out_of_phase_deg"], 1, 17.0, "deg", ranges_why,
+            "002 Fig 8"),
+        row("mean |Psi|, beta and theta in phase", ["fig8_mean_abs_elevation_in_phase_deg"],
+            1, 49.0, "deg", "the same ranges as the row above", "002 Fig 8"),
+        row("power-law beta (v ~ kappa^-beta), simulated drawings, vetted / legacy fit",
+            ["power_law_beta_vetted_simulated_median", "power_law_beta_legacy_simulated_median"],
+            3, "1/3 (2/3 law)", "",
+            f"median of {int(m['power_law_simulated_fitted'])} motions a seed, beta 180 deg. "
+            "The 2/3 law is exact for an ellipse drawn by sinusoids (the noise-free ellipse "
+            "row below gives 0.333); the simulated wrist paths are sinusoids of the "
+            "orientation angles mapped through the arm's geometry (eq 14), so they are "
+            "distorted ellipses whose speed does not follow kappa^-1/3 exactly. The legacy "
+            "fit (least squares of log omega on log kappa, eq 1) flattens its slope where "
+            "log kappa varies little against the scatter about the law, which raises "
+            "beta = 1 - slope; the vetted fit (v on kappa, bisquare IRLS, Fraser et al. "
+            "2025) is robust to that scatter", "002 eq 1"),
         Comparison("power-law beta, the paper's ellipse (Figs 2-3), 1 mm noise, vetted / "
                    "legacy", f"{m['power_law_beta_vetted_paper_ellipse_1mm']:.3f} / "
                    f"{m['power_law_beta_legacy_paper_ellipse_1mm']:.3f}", "1/3", "",
                    f"noise-free: {m['power_law_beta_vetted_paper_ellipse']:.3f} / "
-                   f"{m['power_law_beta_legacy_paper_ellipse']:.3f}", "002 eq 1, Fig 3"),
-        Comparison("mean |chi|, yaw lags in the same / opposite half-cycles (beta 180)",
-                   f"{m['fig9_same_sign_mean_abs_azimuth_out_of_phase_deg']:.0f} / "
-                   f"{m['fig9_opposite_sign_mean_abs_azimuth_out_of_phase_deg']:.0f}",
-                   "near 0 / near 90", "deg", "quadrants of the Appendix (sign of sin delta)",
-                   "002 Fig 9, A2"),
-        Comparison("r(|eta-alpha phase difference|, mean |chi|), beta lag 180 / 120",
-                   f"{m['fig9_r_out_of_phase']:.2f} / {m['fig9_r_lag120']:.2f}",
-                   "correlated / no such correlation", "", "Pearson r over the 24x24 grid",
-                   "002 Fig 9"),
-        Comparison("mean |chi|, eta in phase / out of phase with alpha (alpha lag 60)",
-                   f"{m['fig10_alpha60_in_phase_mean_abs_azimuth_deg']:.0f} / "
-                   f"{m['fig10_alpha60_out_of_phase_mean_abs_azimuth_deg']:.0f}",
-                   "near 0 / near 90", "deg", "", "002 Fig 10"),
-        Comparison("r(delta3, slant), beta 180 / in phase",
-                   f"{m['fig11_r_out_of_phase']:.3f} / {m['fig11_r_in_phase']:.3f}",
-                   "-0.977 (experiment, Fig 7)", "",
-                   "delta3 is a lag; the paper's negative sign corresponds to the phase taken "
-                   "as a lead", "002 Figs 7, 11"),
-        Comparison("RMS slant residual from sigma = delta3 - 180, beta 180 / in phase",
-                   f"{m['fig11_rms_residual_out_of_phase_deg']:.0f} / "
-                   f"{m['fig11_rms_residual_in_phase_deg']:.0f}", "small / larger", "deg",
-                   "", "002 Fig 11"),
-        Comparison("spread of slant across eta lags, beta 180 / in phase",
-                   f"{m['fig11_eta_spread_out_of_phase_deg']:.0f} / "
-                   f"{m['fig11_eta_spread_in_phase_deg']:.0f}",
-                   "little dependence / stronger", "deg", "", "002 Fig 11"),
+                   f"{m['power_law_beta_legacy_paper_ellipse']:.3f}, the law exactly; 1 mm "
+                   "of white noise on the positions reaches the curvature through the "
+                   "second derivatives and biases both fits low", "002 eq 1, Fig 3",
+                   f"± {m['power_law_beta_vetted_paper_ellipse_1mm_sd']:.3f} / ± "
+                   f"{m['power_law_beta_legacy_paper_ellipse_1mm_sd']:.3f} (SD over the 20 "
+                   "noise draws)"),
+        row("mean |chi|, yaw lags in the same / opposite half-cycles (beta 180)",
+            ["fig9_same_sign_mean_abs_azimuth_out_of_phase_deg",
+             "fig9_opposite_sign_mean_abs_azimuth_out_of_phase_deg"], 0, "near 0 / near 90",
+            "deg", quadrant_why + " (quadrants: the sign of sin delta1 and sin delta3)",
+            "002 Fig 9, A2"),
+        row("r(|eta-alpha phase difference|, mean |chi|), beta lag 180 / 120",
+            ["fig9_r_out_of_phase", "fig9_r_lag120"], 2, "correlated / no such correlation",
+            "", "Pearson r over the grid of the two yaw lags", "002 Fig 9"),
+        row("mean |chi|, eta in phase / out of phase with alpha (alpha lag 60)",
+            ["fig10_alpha60_in_phase_mean_abs_azimuth_deg",
+             "fig10_alpha60_out_of_phase_mean_abs_azimuth_deg"], 0, "near 0 / near 90", "deg",
+            "the paper's limits are those of the Appendix for small yaw amplitudes; ours "
+            "is the mean over the random draws at these lags, whose random yaw means "
+            "(eta0 0..60, alpha0 -60..0 deg) and amplitudes up to 25 deg tilt each plane "
+            "away from the limit, so the mean lies between 0 and 90 (Fig 10's error bars "
+            "show the same spread of the planes)", "002 Fig 10"),
+        row("r(phase of alpha as a lead, slant), beta 180 / in phase",
+            ["fig11_r_out_of_phase", "fig11_r_in_phase"], 3,
+            "-0.977 (experiment, Fig 7) / (no number: the rule fails in phase)", "",
+            "our delta3 is the lag of alpha behind theta and the paper plots the phase as a "
+            "lead, so r is taken with the lead (-delta3), which flips only its sign. The "
+            "paper's r is of its experiments (Fig 7), ours of the simulation (Fig 11), "
+            "whose random yaw amplitudes and means scatter the slant about the rule; in "
+            "phase the paper gives no number, only that the rule no longer holds",
+            "002 Figs 7, 11", sign=-1.0),
+        row("RMS slant residual from sigma = delta3 - 180, beta 180 / in phase",
+            ["fig11_rms_residual_out_of_phase_deg", "fig11_rms_residual_in_phase_deg"], 0,
+            "small / larger", "deg", "circular residual, over the grid and the eta lags",
+            "002 Fig 11"),
+        row("spread of slant across eta lags, beta 180 / in phase",
+            ["fig11_eta_spread_out_of_phase_deg", "fig11_eta_spread_in_phase_deg"], 0,
+            "little dependence / stronger", "deg",
+            "largest circular difference of the mean slant between the eta lags 0, 60, "
+            "120, 180 deg, mean over delta3", "002 Fig 11"),
     ]
 
 
 def report_section(out_dir: Path, *, quick: bool, progress: Progress | None = None) -> Section:
-    """Run the drawing study (and the inverse) and return its report section.
+    """The drawing simulation and the inverse as a report section.
 
-    Args:
-        out_dir: folder where the figures and tables are written.
-        quick: a small version (a few seconds).
-        progress: called with short messages.
-
-    Returns:
-        The section, with the paper comparisons.
+    A :class:`~armposture.report.section.ReportSection` (its arguments are documented
+    there): :func:`run_study` and :func:`run_inverse_study` in ``out_dir``.
     """
     out_dir = Path(out_dir)
     sr = run_study(out_dir, quick=quick, progress=progress)
     inv = run_inverse_study(out_dir, quick=quick, progress=progress)
     metrics = dict(sr.metrics)
     metrics.update(inv.metrics)
-    comparisons = _comparisons(sr.metrics, sr.ranges_deg) + inv.comparisons
+    comparisons = _comparisons(sr.metrics, sr.ranges_deg, sr.per_seed) + inv.comparisons
     summary = (
         "Simulated data only. Sinusoidal orientation angles (the second eq 15 of "
         "Soechting and Terzuolo 1986) with random means and amplitudes, arm and forearm "

@@ -333,6 +333,43 @@ def run_humans(
     return doc
 
 
+#: What each estimator's error on real humans owes to its method (the report's why).
+WHY: dict[str, str] = {
+    "one": ("Criterion I turns the elbow for manipulability toward a mouth target at a fixed "
+            "place; these subjects hold the elbow lower than it expects in every task, the "
+            "sign paper 004 reports for its own subjects (Fig 14)"),
+    "one_mouth": ("the same criterion toward the mouth measured from the head markers: "
+                  "the target moves with the head, which helps where the hand comes to the "
+                  "face and not where it works away from it"),
+    "two": ("Criterion II starts from the measured posture and takes the greedy "
+            "minimum-work step at each sample: over a long movement its elbow drifts from "
+            "the subject's and does not come back"),
+    "combined": ("the two criteria err on opposite sides (Criterion I's elbow high, "
+                 "Criterion II's low), so their average halves the error; what is left is "
+                 "the misfit the two models share"),
+    "combined_fit": ("the weight fitted on the other subjects (leave-one-subject-out) lands "
+                     "near 0.5 and so does no better than 0.5"),
+    "offset": ("Criterion I plus a ridge regression of its error on the wrist position, "
+               "fitted on the other subjects and scored on the one left out: what differs "
+               "between subjects, which so few subjects cannot teach, remains"),
+    "ridge": ("a ridge regression of the swivel angle on the wrist position alone, scored on "
+              "a subject left out of its fit: where the posture depends on more than the "
+              "wrist position (the hand on the head) it errs most"),
+}
+
+
+def _why(estimator: str, by_task: dict[str, Any]) -> str:
+    """The report's why of an estimator's row: its method, its worst task, Kim's bound."""
+    rms = {t: per[estimator]["rms_deg"]["mean"] for t, per in by_task.items()
+           if t != "all" and per.get(estimator, {}).get("rms_deg", {}).get("mean") is not None}
+    worst = (f"; worst task: {max(rms, key=rms.__getitem__)} ({max(rms.values()):.1f} deg "
+             f"RMS), best: {min(rms, key=rms.__getitem__)} ({min(rms.values()):.1f})"
+             if rms else "")
+    return (WHY.get(estimator, "an estimator of the benchmark") + worst + ". The bound "
+            "'under 5 deg' is Kim et al.'s on their unpublished recordings, not a printed "
+            "result of these methods on these tasks")
+
+
 def report_section(out_dir: Path, *, quick: bool, progress=None):
     """The UE-ADL section of ``armposture reproduce`` (needs the data; says so if absent).
 
@@ -360,9 +397,7 @@ def report_section(out_dir: Path, *, quick: bool, progress=None):
             v = s["by_task"]["all"][k]["rms_deg"]["mean"]
             comps.append(Comparison(f"{LABELS[k]}: mean RMS error over all trials",
                                     "n/a" if v is None else round(v, 1), "< 5", "deg",
-                                    "Kim et al.'s number is on unpublished data; ours on "
-                                    "real UE-ADL recordings",
-                                    "Kim et al., unpublished data"))
+                                    _why(k, s["by_task"]), "Kim et al., unpublished data"))
     captions = doc.get("figure_captions", {})
     figs = [(out / f, captions.get(f, f)) for f in doc.get("figures", [])]
     return Section(

@@ -33,7 +33,7 @@ from ..reaching.statistics import (
     start_end,
 )
 from ..reaching.subject import SIMULATED_LABEL, default_subjects
-from ..report.section import Comparison, Section
+from ..report.section import ONE_SEED, Comparison, Section, over_seeds
 from ._output import write_csv, write_json
 
 if TYPE_CHECKING:
@@ -42,7 +42,7 @@ if TYPE_CHECKING:
 __all__ = ["Analysis", "analyse", "estimate", "simulate_protocol", "run_study",
            "report_section", "summary_dict", "write_tables", "write_figures",
            "PAPER_CONSISTENCY_DEG", "SUBJECT_MODELS", "CONVERGED_RATE_HZ", "QUICK_RATE_HZ",
-           "subject_note"]
+           "N_SEEDS_QUICK", "N_SEEDS_DEFAULT", "subject_note"]
 
 #: The simulated subjects available by name; the first is the default.
 SUBJECT_MODELS: dict[str, Callable] = {
@@ -54,6 +54,10 @@ SUBJECT_MODELS: dict[str, Callable] = {
 CONVERGED_RATE_HZ = 200.0
 #: Sampling rate of the quick study [Hz]: NOT converged for Criterion II (cost).
 QUICK_RATE_HZ = 25.0
+#: Seeds of the simulated protocol (from seed 0) over which the report gives the
+#: measured and Criterion I numbers (mean and spread), quick and default size; Criterion
+#: II (seconds to minutes a seed) runs on the first seed only.
+N_SEEDS_QUICK, N_SEEDS_DEFAULT = 5, 3
 
 
 def subject_note(model: str) -> str:
@@ -306,6 +310,44 @@ def plot_fig9(a: Analysis, path: Path, arm: Arm | None = None) -> Path | None:
     return save_figure(fig, path)
 
 
+def _simulate_and_analyse(seed: int, *, subject: str, rate: float, n_subjects: int,
+                          repeats: int, criterion_two: bool,
+                          progress: Callable[[str], None] | None = None) -> tuple[Analysis, list]:
+    """The simulated protocol of one seed, its estimates and statistics (no files).
+
+    Returns:
+        ``(analysis, subjects)``.
+    """
+    subjects = [replace(s, rate=rate) for s in SUBJECT_MODELS[subject](seed, n_subjects)]
+    subjects, trials = simulate_protocol(seed, subjects=subjects, repeats=repeats)
+    sw, notes = estimate(trials, subjects, criterion_two=criterion_two, progress=progress)
+    notes = [subject_note(subject) + ".",
+             f"Sampled at {rate:g} Hz; Criterion II's Savitzky-Golay window 0.2 s"
+             + (" (NOT converged at this rate: quick run)." if rate < CONVERGED_RATE_HZ
+                else " (converged: docs/reaching.md).")] + list(notes)
+    a = analyse(trials, sw, simulated=True, notes=notes)
+    a.notes.append(f"subject model: {subject}")
+    return a, subjects
+
+
+def _row_numbers(a: Analysis) -> dict[str, float]:
+    """The report's numbers of one analysis [deg]: ``<source>.median``, ``.max``, ``.sym``.
+
+    ``median``: the largest per-subject median posture difference; ``max``: the largest
+    posture difference at any target; ``sym``: the RMS forward/backward difference of
+    the 25 <-> 88 swivel profiles (Fig 9).
+    """
+    out = {}
+    for src in PAPER_CONSISTENCY_DEG:
+        if src in a.summary:
+            out[f"{src}.median"] = math.degrees(max(d["median"] for d in a.summary[src].values()))
+            out[f"{src}.max"] = math.degrees(max(d["max"] for d in a.summary[src].values()))
+    for src, sym in symmetry_summary(a).items():
+        if math.isfinite(sym["fig9_pair"]):
+            out[f"{src}.sym"] = sym["fig9_pair"]
+    return out
+
+
 def run_study(out_dir: Path, *, quick: bool = False, seed: int = 0,
               progress: Callable[[str], None] | None = None,
               criterion_two: bool = True, subject: str = INDEPENDENT_MODEL,
@@ -347,15 +389,9 @@ def run_study(out_dir: Path, *, quick: bool = False, seed: int = 0,
     if progress:
         progress(f"simulating {n_subjects} {subject} subjects x 8 sessions x 7 starts x "
                  f"{repeats} at {rate:g} Hz")
-    subjects = [replace(s, rate=rate) for s in SUBJECT_MODELS[subject](seed, n_subjects)]
-    subjects, trials = simulate_protocol(seed, subjects=subjects, repeats=repeats)
-    sw, notes = estimate(trials, subjects, criterion_two=criterion_two, progress=progress)
-    notes = [subject_note(subject) + ".",
-             f"Sampled at {rate:g} Hz; Criterion II's Savitzky-Golay window 0.2 s"
-             + (" (NOT converged at this rate: quick run)." if rate < CONVERGED_RATE_HZ
-                else " (converged: docs/reaching.md).")] + list(notes)
-    a = analyse(trials, sw, simulated=True, notes=notes)
-    a.notes.append(f"subject model: {subject}")
+    a, subjects = _simulate_and_analyse(seed, subject=subject, rate=rate, n_subjects=n_subjects,
+                                        repeats=repeats, criterion_two=criterion_two,
+                                        progress=progress)
     tables = write_tables(a, out_dir)
     figs = write_figures(a, out_dir, {subjects[0].name: arm_for(subjects[0])})
     return a, tables, figs
@@ -375,6 +411,14 @@ def report_section(out_dir: Path, *, quick: bool, progress=None, criterion_two: 
     a, tables, figs = run_study(Path(out_dir), quick=quick, progress=progress,
                                 criterion_two=criterion_two, subject=subject)
     rate = QUICK_RATE_HZ if quick else CONVERGED_RATE_HZ
+    n_seeds = N_SEEDS_QUICK if quick else N_SEEDS_DEFAULT
+    if progress:
+        progress(f"measured and Criterion I over seeds 0-{n_seeds - 1}")
+    # the measured and Criterion I numbers over more seeds (cheap: no Criterion II)
+    per_seed = [_row_numbers(a)] + [
+        _row_numbers(_simulate_and_analyse(
+            s, subject=subject, rate=rate, n_subjects=2 if quick else 5,
+            repeats=1 if quick else 5, criterion_two=False)[0]) for s in range(1, n_seeds)]
     # what each number owes to the construction of the simulated subject
     why = {
         "measured": ("by construction: the simulated posture depends on the target position "
@@ -383,39 +427,52 @@ def report_section(out_dir: Path, *, quick: bool, progress=None, criterion_two: 
         "by construction: Criterion I-based subject with 5-30 % hysteresis",
         "criterion_one": "Criterion I is a function of the wrist position: consistent by its "
                          "construction, whatever the subject",
-        "criterion_two": f"Criterion II started at the measured posture, {rate:g} Hz"
-                         + (" (NOT converged: quick run)" if quick else " (converged)")
-                         + "; its greedy minimum-work path ends at a posture that depends on "
-                         "where the reach started, so the same target gets different end "
-                         "postures (outside the paper's bounds: the paper's Criterion II was "
-                         "more consistent, not explained yet)",
+        "criterion_two": (
+            "Criterion II started at the measured posture; its greedy minimum-work step per "
+            "sample makes the end posture depend on where the reach started, and on the "
+            "sampling rate: at 25 Hz (a quick run) the path has NOT converged and drifts "
+            "further than at 200 Hz (the default-size run, converged), which is what puts "
+            "it outside the paper's bounds here (a median about 10 deg larger at 25 Hz than "
+            "at 800 Hz)" if quick else
+            "Criterion II started at the measured posture, 200 Hz (converged); its greedy "
+            "minimum-work path ends at a posture that depends on where the reach started, "
+            "so the same target gets different end postures; against a simulated subject "
+            "that has none of Criterion II's path dependence"),
     }
     comps = []
     metrics: dict[str, float] = {}
+
+    def ours(key: str) -> tuple[float | str, str]:
+        values = [m[key] for m in per_seed if key in m]
+        if len(values) < len(per_seed):  # Criterion II: the first seed only
+            return round(per_seed[0][key], 2), ONE_SEED
+        return over_seeds(values, digits=2)
+
+    first = per_seed[0]
     for src, (pm, px) in PAPER_CONSISTENCY_DEG.items():
-        if src not in a.summary:
+        if f"{src}.median" not in first:
             continue
-        med = max(d["median"] for d in a.summary[src].values())
-        mx = max(d["max"] for d in a.summary[src].values())
-        metrics[f"reaching.{src}.worst_subject_median_deg"] = math.degrees(med)
-        metrics[f"reaching.{src}.max_deg"] = math.degrees(mx)
+        metrics[f"reaching.{src}.worst_subject_median_deg"] = first[f"{src}.median"]
+        metrics[f"reaching.{src}.max_deg"] = first[f"{src}.max"]
         fig = {"measured": "11", "criterion_one": "12", "criterion_two": "13"}[src]
         note = f"SIMULATED {subject} subjects; {why[src]}"
-        comps.append(Comparison(f"{src}: largest per-subject median posture difference",
-                                round(math.degrees(med), 2), f"< {pm:g}", "deg", note,
-                                f"004 Fig {fig}"))
-        comps.append(Comparison(f"{src}: largest posture difference at any target",
-                                round(math.degrees(mx), 2), f"< {px:g}", "deg", note,
-                                f"004 Fig {fig}"))
-    sym = symmetry_summary(a)
+        for key, kind, bound in (("median", "largest per-subject median posture difference",
+                                  pm), ("max", "largest posture difference at any target", px)):
+            value, spread = ours(f"{src}.{key}")
+            if spread != ONE_SEED:
+                metrics[f"reaching.{src}.{key}_deg_seed_mean"] = float(value)
+            comps.append(Comparison(f"{src}: {kind}", value, f"< {bound:g}", "deg", note,
+                                    f"004 Fig {fig}", spread))
     for src in ("measured", "criterion_one", "criterion_two"):
-        if src in sym and math.isfinite(sym[src]["fig9_pair"]):
-            metrics[f"reaching.{src}.fig9_symmetry_rms_deg"] = sym[src]["fig9_pair"]
+        if f"{src}.sym" in first:
+            metrics[f"reaching.{src}.fig9_symmetry_rms_deg"] = first[f"{src}.sym"]
+            value, spread = ours(f"{src}.sym")
             comps.append(Comparison(
                 f"{src}: forward/backward RMS difference of the swivel profile, 25 <-> 88",
-                round(sym[src]["fig9_pair"], 2), "measured 'approximately symmetric', "
+                value, "measured 'approximately symmetric', "
                 "better followed by Criterion I than by II", "deg",
-                f"SIMULATED {subject} subjects; {why[src]}", "004 Fig 9"))
+                f"SIMULATED {subject} subjects; {why[src]}", "004 Fig 9", spread))
+    metrics["reaching.seeds_measured_and_criterion_one"] = float(n_seeds)
     metrics["reaching.rate_hz"] = rate
     summary = (
         f"{SIMULATED_LABEL}. {len(a.subjects)} simulated subjects, {len(a.trials)} trials of "

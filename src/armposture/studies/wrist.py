@@ -19,7 +19,7 @@ import numpy as np
 
 from ..datasets import local_folder
 from ..exceptions import ArmPostureError
-from ..report.section import Comparison, Progress, Section
+from ..report.section import ONE_SEED, Comparison, Progress, Section, over_seeds
 from ..wrist.clock_game import (
     PAPER_LIKE_SUBJECTS,
     ClockGame,
@@ -319,6 +319,15 @@ def run_study(
         "gc_r2_mean": float(np.mean([f.r2 for f in ident.gc_fits])),
     }
     idr = res["identification"]
+    # The same recovery from the next seeds' tests (the report gives the mean and spread).
+    others = [identify_ps_axis(np.random.default_rng([s, 100]), n_trials=2 if quick else 5,
+                               duration=5.0 if quick else 10.0)
+              for s in range(seed + 1, seed + N_TABLE_I_SEEDS)]
+    res["identification_seeds"] = {
+        "seeds": list(range(seed, seed + N_TABLE_I_SEEDS)),
+        **{k: [getattr(i, attr) for i in (ident, *others)] for k, attr in (
+            ("g_PS", "gravity"), ("b_PS", "damping"), ("B_PS", "inertia"),
+            ("tau_0", "offset"))}}
     files["wrist_identification.csv"] = _csv_text(
         ["parameter (parameter recovery: simulated robot, truth = paper values)",
          "true_simulated", "recovered", "error_pct", "paper"],
@@ -362,19 +371,21 @@ def run_study(
             _, qd, qdd, tau = filtered_derivatives(sim.q_measured, sim.tau_sensed, 200.0)
             fits.append(fit_inertia_friction(tau[200:-200], qd[200:-200], qdd[200:-200]))
         B = float(np.mean([f.inertia for f in fits]))
+        B_sd = float(np.std([f.inertia for f in fits], ddof=1)) if len(fits) > 1 else 0.0
         if cond.force_gain is None:  # TABLE_I_CONDITIONS[2:] are the force-control ones
             raise ArmPostureError(f"condition {cond.name} has no force gain.")
         theory = perceived_inertia_theory(cond.force_gain, truth.inertia, ident.inertia)
         pi_rows.append([cond.name, cond.force_gain, theory, B, 100 * (B / theory - 1),
                         float(np.mean([f.damping for f in fits])),
-                        100 * (B / truth.inertia - 1)])
+                        100 * (B / truth.inertia - 1), B_sd, len(fits)])
     res["perceived_inertia"] = {
         r[0]: {"K_P": r[1], "theory": r[2], "simulated": r[3], "deviation_pct": r[4],
-               "damping": r[5], "reduction_pct": r[6]} for r in pi_rows
+               "damping": r[5], "reduction_pct": r[6], "simulated_sd": r[7], "tests": r[8]}
+        for r in pi_rows
     }
     files["wrist_perceived_inertia.csv"] = _csv_text(
         ["condition", "K_P", "theory_eq3", "simulated", "deviation_pct", "perceived_damping",
-         "change_vs_B_PS_pct"], pi_rows,
+         "change_vs_B_PS_pct", "simulated_sd_over_tests", "tests"], pi_rows,
     )
 
     # 5. Table I.
@@ -416,6 +427,14 @@ def run_study(
     else:
         cs = coupling_sensitivity(seeds)
     res["table_I_mo_to_gc_seeds"] = _mo_to_gc_seeds(cs, quick)
+    # every Table I cell the sensitivity ran, over its seeds, at the default coupling
+    # (seed 0 has the draws of the study's own Table I)
+    a, b = cs.scales.index(0.1), cs.levers.index(0.1)
+    res["table_I_cells_seeds"] = {
+        "seeds": list(cs.seeds),
+        **{f"{cond}_{col}": [float(x) for x in cs.cell(cond, col)[:, a, b]]
+           for cond in cs.conditions for col in ("peak_ps", "peak_3dof", "mean_ps",
+                                                 "mean_3dof")}}
     files["wrist_table_I_mo_to_gc_seeds.csv"] = _csv_text(
         ["seed", "peak_3dof_change_pct", "mean_3dof_change_pct", "paper_peak_3dof_pct",
          "paper_mean_3dof_pct", "quick"],
@@ -476,6 +495,75 @@ def run_study(
         _note(progress, "wrist: figures")
         res["figures"] = _figures(out, sessions, summary, res)
     return res
+
+
+def _trial_range(summary: dict) -> str:
+    """The spread of a condition's C5 over its trials (one seed)."""
+    n = len(PAPER_LIKE_SUBJECTS) * 4
+    return (f"min to max over the {n} trials ({len(PAPER_LIKE_SUBJECTS)} subjects x 4, one "
+            f"seed): {summary['C5_min']:+.3f} to {summary['C5_max']:+.3f}")
+
+
+def _table_I_why(condition: str, column: str, tau_0: float) -> str:
+    """What sets a Table I cell of the model (a specific cause, for the report)."""
+    gains = {c.name: c.force_gain for c in TABLE_I_CONDITIONS}
+    gain = gains.get(condition)
+    if column.startswith("mean") and gain is not None:
+        floor = PAPER_PS_AXIS.offset / (PAPER_PS_AXIS.inertia * gain)
+        return (f"under force control the residual torque tau_0 of eq 7, which eq 5 does not "
+                f"compensate, is divided by B_hat K_P: a floor of {floor:.3f} N m under the "
+                "mean; the paper's FC rows look as if less of tau_0 remained under force "
+                "control (section IV-A measured tau_0 = -0.059 +- 0.043 N m under FC3, of "
+                "the other sign: not explained)")
+    if column.startswith("mean") and condition == "GC":
+        return (f"gravity compensation leaves the residual torque tau_0 = "
+                f"{PAPER_PS_AXIS.offset:.3f} N m of eq 7 (recovered {tau_0:.3f}), felt whole: "
+                "the model's mean cannot fall below it, the paper's does")
+    if column == "peak_3dof" and gain is not None:
+        return ("the AA/FE coupling into the sensed PS torque (0.1 of g_PS and B_PS, our "
+                "reading of the paper's 'one order of magnitude') adds to every 3-DOF peak; "
+                "no single size of it fits the MO, GC and FC peaks together "
+                "(wrist_coupling_sensitivity.csv)")
+    if condition == "MO":
+        return ("motors off: the subject back-drives the whole PS dynamics (gravity g_PS "
+                "sin q, inertia, friction and tau_0); the simulated PS task (0.6 rad in "
+                "0.5 s, +-10 % per subject) and clock game are ours, the paper gives the "
+                "tasks, not these amplitudes and speeds")
+    return ("the simulated tasks (PS: 0.6 rad in 0.5 s, +-10 % per subject; the clock game "
+            "with the subjects' Donders styles) through eqs 1-5 with tau_0 and the AA/FE "
+            "coupling; the paper gives the tasks, not these amplitudes and speeds")
+
+
+def _robustness_why(case: str) -> str:
+    """What moves the recovered parameters in one case of the robustness study."""
+    offset = ("tau_0 also takes the simulated load-cell offset (SD 0.05 N m), which eq 7's "
+              "constant term cannot tell from it")
+    if case.startswith("baseline"):
+        return f"{offset}; g, b and B come back within a few percent"
+    if "correction assumes" in case:
+        return ("the gravity compensation lags the angle by the controller delay plus half a "
+                "sample, which reads as a damping g_hat (delay + 1/2) / rate; the correction "
+                "removes one sample of it while the simulated loop has three, so b keeps "
+                "the other two")
+    if case.startswith("delay"):
+        return (f"the latency correction knows this delay, so b is corrected; {offset}")
+    if "Stribeck" in case:
+        return ("eq 7 has no dry friction: the Coulomb part is absorbed by the viscous b, "
+                "the Stribeck peak changes little because the back-driving oscillations "
+                "rarely stop")
+    if case.startswith("Coulomb"):
+        return ("eq 7 has no Coulomb term: the dry friction, which opposes the velocity, is "
+                "absorbed by the viscous damping b")
+    if case.startswith("load-cell noise"):
+        return (f"noise on the sensed torque averages out in the regressions of eqs 6-7; "
+                f"{offset}")
+    if case.startswith("encoder noise"):
+        return ("noise on the angle is amplified in the filtered velocity and acceleration, "
+                "the regressors of eq 7, which flattens the fit of b and B")
+    if case.startswith("static-hold"):
+        return ("the scatter of the static holds enters the fit of g_PS sin q + tau_0 "
+                "(Fig 6) directly")
+    return f"a disturbance outside eq 7's model; {offset}"
 
 
 def _mo_to_gc_seeds(cs, quick: bool) -> dict:
@@ -688,60 +776,91 @@ def _figures(out: Path, sessions, summary, res) -> list[str]:
 
 
 def report_section(out_dir: Path, *, quick: bool, progress: Progress | None = None) -> Section:
-    """Run the study and return its part of the ``armposture reproduce`` report.
+    """The wrist study (:func:`run_study`) as a report section.
 
-    Args:
-        out_dir: folder for the figures and tables.
-        quick: small settings (a few seconds).
-        progress: progress callback.
-
-    Returns:
-        The :class:`~armposture.report.Section` with the paper comparisons.
+    A :class:`~armposture.report.section.ReportSection` (its arguments are documented
+    there).
     """
     out_dir = Path(out_dir)
     res = run_study(out_dir, quick=quick, progress=progress)
     cg = res["clock_game"]
     idr = res["identification"]
     pi = res["perceived_inertia"]["FC3"]
+    seeds_id = res["identification_seeds"]
+    n_id = len(seeds_id["seeds"])
+
+    def recovered(key: str, digits: int) -> tuple[float | str, str]:
+        return over_seeds(seeds_id[key], digits=digits)
+
+    g_ours, g_spread = recovered("g_PS", 4)
+    b_ours, b_spread = recovered("b_PS", 4)
+    bb_ours, bb_spread = recovered("B_PS", 5)
+    t0_ours, t0_spread = recovered("tau_0", 3)
+    seed_errors = {k: 100 * (np.mean(seeds_id[k]) / v - 1) for k, v in (
+        ("g_PS", PAPER_PS_AXIS.gravity), ("b_PS", PAPER_PS_AXIS.damping),
+        ("B_PS", PAPER_PS_AXIS.inertia))}
     comps = [
-        Comparison("C5 of the Fick gimbal", round(res["fick_C5"], 12), -0.5, "", "exact",
-                   "000 eq 7"),
+        Comparison("C5 of the Fick gimbal", round(res["fick_C5"], 12), -0.5, "",
+                   "exact: eq 7 of the Fick gimbal", "000 eq 7"),
         Comparison("C5 of the Helmholtz gimbal", round(res["helmholtz_C5"], 12), 0.5, "",
-                   "exact", "000 eq 7"),
+                   "exact: eq 7 of the Helmholtz gimbal", "000 eq 7"),
         Comparison("mean C5, hand-held (simulated subjects)", round(cg["hand-held"]["C5_mean"], 3),
                    "personal, either sign", "", "styles set by the simulated subjects",
-                   "000 Fig 5"),
+                   "000 Fig 5", _trial_range(cg["hand-held"])),
         Comparison("mean C5, robot motors off", round(cg["MO"]["C5_mean"], 3), "> 0, near +1/2",
-                   "", "loading model of armposture.wrist.clock_game", "000 Fig 6"),
+                   "", "loading model of armposture.wrist.clock_game", "000 Fig 6",
+                   _trial_range(cg["MO"])),
         Comparison("mean |C4|, |C6| per trial, robot motors off",
                    f"{cg['MO']['C4_abs_mean']:.3f}, {cg['MO']['C6_abs_mean']:.3f}", "small", "",
                    f"hand-held: {cg['hand-held']['C4_abs_mean']:.3f}, "
-                   f"{cg['hand-held']['C6_abs_mean']:.3f}", "000 section V"),
+                   f"{cg['hand-held']['C6_abs_mean']:.3f}", "000 section V", ONE_SEED),
         Comparison("g_PS recovered from simulated tests (simulated truth = paper value)",
-                   round(idr["g_PS"], 4), 2.254, "N m",
-                   f"{idr['g_PS_error_pct']:+.1f} %: parameter recovery, input against input",
-                   "001 III-B"),
-        Comparison("b_PS recovered (simulated truth = paper value)", round(idr["b_PS"], 4),
-                   0.055, "N m s/rad",
-                   f"{idr['b_PS_error_pct']:+.1f} % after the controller-latency correction "
-                   f"(raw eq 7: {idr['b_PS_raw']:.4f})", "001 III-C"),
-        Comparison("B_PS recovered (simulated truth = paper value)", round(idr["B_PS"], 5),
-                   0.012, "kg m^2", f"{idr['B_PS_error_pct']:+.1f} %", "001 III-C"),
-        Comparison("tau_0 recovered (simulated truth = paper value)", round(idr["tau_0"], 3),
-                   0.219, "N m", "includes the simulated load-cell offset (SD 0.05 N m)",
-                   "001 III-C"),
+                   g_ours, 2.254, "N m",
+                   f"{seed_errors['g_PS']:+.1f} % on the mean over {n_id} seeds: parameter "
+                   "recovery, the simulated robot's truth is the paper's value", "001 III-B",
+                   g_spread),
+        Comparison("b_PS recovered (simulated truth = paper value)", b_ours, 0.055,
+                   "N m s/rad",
+                   f"{seed_errors['b_PS']:+.1f} % after the controller-latency correction "
+                   f"(raw eq 7 at the first seed: {idr['b_PS_raw']:.4f}, the one-sample delay "
+                   "read as damping)", "001 III-C", b_spread),
+        Comparison("B_PS recovered (simulated truth = paper value)", bb_ours, 0.012,
+                   "kg m^2", f"{seed_errors['B_PS']:+.1f} % on the mean: the regression of eq 7 "
+                   "on the back-driven tests", "001 III-C", bb_spread),
+        Comparison("tau_0 recovered (simulated truth = paper value)", t0_ours, 0.219, "N m",
+                   "each seed's simulated load cell has its own constant offset (SD 0.05 N m), "
+                   "which the constant term of eq 7 cannot tell from tau_0: the recovered "
+                   "tau_0 is 0.219 plus that offset, so it scatters by about 0.05 N m between "
+                   "seeds", "001 III-C", t0_spread),
         Comparison("perceived inertia, K_P = 250", round(pi["simulated"], 5), 0.0037, "kg m^2",
-                   f"eq 3 gives {pi['theory']:.5f}; change {pi['reduction_pct']:+.0f} % "
-                   "(paper -70 %)", "001 IV-A"),
+                   f"eq 3 (continuous time) gives {pi['theory']:.5f}, above the paper's "
+                   "measurement already; the simulated sampled loop (200 Hz, one sample of "
+                   "controller delay) adds about 5 % to eq 3, so the model cannot reach the "
+                   f"paper's lower value (change {pi['reduction_pct']:+.0f} %, paper -70 %)",
+                   "001 IV-A",
+                   f"± {pi['simulated_sd']:.5f} (SD over {pi['tests']} simulated back-driving "
+                   "tests)" if pi["tests"] > 1 else ONE_SEED),
     ]
+    cells_seeds = res["table_I_cells_seeds"]
     for c in res["table_I_cells"]:
+        values = cells_seeds.get(f"{c['condition']}_{c['column']}")
+        ours, spread = (over_seeds(values, digits=3) if values is not None
+                        else (round(c["model"], 3), ONE_SEED))
         comps.append(Comparison(
             f"Table I {c['condition']} {c['column'].replace('_', ' ')}",
-            round(c["model"], 3), f"{c['paper']} +- {c['paper_sd']}", "N m",
-            f"diff {c['difference']:+.3f} N m ({c['relative_pct']:+.0f} %); model SD "
-            f"{c['model_sd']:.3f} over 3 simulated subjects; tau_0 and AA/FE coupling in",
-            "001 Table I"))
+            ours, f"{c['paper']} +- {c['paper_sd']}", "N m",
+            _table_I_why(c["condition"], c["column"], idr["tau_0"])
+            + f"; the model's SD over the {len(PAPER_LIKE_SUBJECTS)} simulated subjects "
+            f"{c['model_sd']:.3f} N m at the first seed", "001 Table I", spread))
     ms = res["table_I_mo_to_gc_seeds"]
+    trend_why = {
+        "peak_3dof": "the fall of the 3-DOF peak from MO to GC is set by how much torsional "
+                     "scatter of the subject (paper 000's hand-held thickness, not a "
+                     "measurement on the robot) passes through g_PS sin q_PS, and by the size "
+                     "of the AA/FE coupling (our reading of 'one order of magnitude')",
+        "mean_3dof": "the model's 3-DOF mean cannot fall below the uncompensated tau_0 under "
+                     "GC, so it rises from MO to GC where the paper's falls",
+    }
     for col in ("peak_3dof", "mean_3dof"):
         st = ms[col]
         verdict = "within" if st["within_15_points_on_mean"] else "NOT within"
@@ -749,15 +868,14 @@ def report_section(out_dir: Path, *, quick: bool, progress: Progress | None = No
             verdict = "opposite sign to the paper's, " + verdict
         size = ("QUICK run (1 PS pair, 4 clock-game targets): NOISY, judge the full-size run; "
                 if quick else "")
+        ours, spread = over_seeds(st["values"], digits=1)
         comps.append(Comparison(
             f"Table I MO -> GC change, {col.replace('_', ' ')} (mean over {len(ms['seeds'])} "
-            "seeds)",
-            f"{st['mean']:+.1f} % (SD {st['sd']:.1f}; {st['min']:+.1f} to {st['max']:+.1f})",
-            f"{st['paper']:+.1f} %", "",
-            f"{size}mean {st['mean_minus_paper']:+.1f} percentage points from the paper: "
-            f"{verdict} 15 points (judged on the mean; {st['seeds_within_15_points']} of "
-            f"{len(ms['seeds'])} seeds within); seeds {ms['seeds'][0]}-{ms['seeds'][-1]}, "
-            "coupling 0.1 of the PS terms at l = 0.1 m", "001 IV-B2"))
+            "seeds)", ours, f"{st['paper']:+.1f} %", "%",
+            f"{size}{trend_why[col]}; {verdict} 15 points of the paper (judged on the mean; "
+            f"{st['seeds_within_15_points']} of {len(ms['seeds'])} seeds within); seeds "
+            f"{ms['seeds'][0]}-{ms['seeds'][-1]}, coupling 0.1 of the PS terms at l = 0.1 m",
+            "001 IV-B2", spread))
     csr = res["coupling_sensitivity"]
     j0 = csr["levers"].index(0.1)
     comps.append(Comparison(
@@ -765,35 +883,51 @@ def report_section(out_dir: Path, *, quick: bool, progress: Progress | None = No
         ", ".join(f"{s:g}: {v[j0]:+.1f} %" for s, v in
                   zip(csr["scales"], csr["moment_change_peak_3dof_mean"], strict=True)),
         f"{mo_to_gc_change()['peak_3dof']:+.1f} %", "",
-        f"mean over {len(csr['seeds'])} seeds; within 15 points of the paper for sizes "
+        "the paper gives the coupling's size only as 'one order of magnitude' below the PS "
+        "terms: the larger the coupling, the more of its gravity moment adds to the GC peak "
+        "and the less the peak falls; within 15 points of the paper for sizes "
         + (", ".join(f"{s:g}" for s, v in zip(csr["scales"], csr["moment_change_peak_3dof_mean"],
                                               strict=True)
                      if abs(v[j0] - mo_to_gc_change()["peak_3dof"]) <= 15) or "none")
-        + "; the size of the coupling is our reading of 'one order of magnitude' (0.1); "
-        "wrist_coupling_sensitivity.csv has the levers and every 3-DOF cell"
+        + "; wrist_coupling_sensitivity.csv has the levers and every 3-DOF cell"
         + (" (QUICK: MO and GC only, one lever)" if quick else ""),
-        "001 II-III, IV-B2"))
+        "001 II-III, IV-B2",
+        ", ".join(f"{s:g}: ± {v[j0]:.1f}" for s, v in
+                  zip(csr["scales"], csr["moment_change_peak_3dof_sd"], strict=True))
+        + f" (SD over {len(csr['seeds'])} seeds)"))
     for r in res["recovery_robustness"]:
+        why = _robustness_why(r["case"])
+        spread = (ONE_SEED if r["seeds"] == 1 else
+                  f"largest |error| over {r['seeds']} seeds: g "
+                  f"{r['gravity_max_abs_error_pct']:.1f}, b {r['damping_max_abs_error_pct']:.1f}"
+                  f", B {r['inertia_max_abs_error_pct']:.1f}, tau_0 "
+                  f"{r['offset_max_abs_error_pct']:.1f} %")
         comps.append(Comparison(
             f"recovery robustness: {r['case']}",
             f"g {r['gravity_error_pct']:+.1f}, b {r['damping_error_pct']:+.1f}, "
             f"B {r['inertia_error_pct']:+.1f}, tau_0 {r['offset_error_pct']:+.1f} %",
             "0 (exact recovery)", "% error",
-            f"mean over {r['seeds']} seed(s); raw b {r['damping_raw_error_pct']:+.1f} %",
-            "001 III (method)"))
+            f"{why}; mean over {r['seeds']} seed(s); raw b {r['damping_raw_error_pct']:+.1f} %",
+            "001 III (method)", spread))
     sens = res["kw_sensitivity"]
     comps.append(Comparison(
         "C5 with the motors off against the free K_w",
         ", ".join(f"{k:g}: {v:+.2f}" for k, v in zip(sens["K_w"], sens["MO"], strict=True)),
         "> 0, near +1/2", "",
         "Helmholtz-like by construction (q_PS = 0 is Helmholtz); K_w = 0.3 is our choice",
-        "000 Fig 6"))
+        "000 Fig 6", ONE_SEED))
     real = res.get("real_data") or {}
     if "racing" in real:
-        comps.append(Comparison("thickness, real hand-in-forearm (wheelchair racing)",
-                                round(real["racing"]["thickness"], 4), "0.017-0.05 (1-3 deg)",
-                                "tan(theta/2)", "not a pointing task; no instructed primary",
-                                "000 III-B"))
+        rc = real["racing"]
+        comps.append(Comparison(
+            "thickness, real hand-in-forearm (wheelchair racing)", round(rc["thickness"], 4),
+            "0.017-0.05 (1-3 deg)", "tan(theta/2)",
+            "Donders' law (a thin surface) is the paper's finding for pointing, where the "
+            "torsion is free to follow the pointing direction; wheelchair propulsion is a "
+            "power grip on the push rim that turns the hand through up to "
+            f"{rc['max_angle_deg']:.0f} deg, beyond the 30-deg targets the quadratic "
+            "surface of eq 9 is fitted on, and has no instructed primary position (ours is "
+            "the recording's mean)", "000 III-B"))
     figs = [(out_dir / f, FIGURE_CAPTIONS.get(f, f.replace("wrist_", "").replace(".png", "")
                                               .replace("_", " ")))
             for f in res.get("figures", [])]
@@ -810,6 +944,9 @@ def report_section(out_dir: Path, *, quick: bool, progress: Progress | None = No
         "table_I_MO_to_GC_mean_3dof_pct_seed_mean": ms["mean_3dof"]["mean"],
         **{f"table_I_{c['condition']}_{c['column']}": c["model"]
            for c in res["table_I_cells"]},
+        **{f"{k}_seed_mean": float(np.mean(v)) for k, v in seeds_id.items() if k != "seeds"},
+        **{f"table_I_{k}_seed_mean": float(np.mean(v)) for k, v in cells_seeds.items()
+           if k != "seeds"},
     }
     return Section(
         key="wrist",
