@@ -257,13 +257,15 @@ def initial_state(
             f"first wrist sample ({exc})", index=0, argument="swivel"
         ) from None
     try:
-        q = np.asarray(arm.inverse(pts, np.full(3, swivel), limits=limits))[:, :4]
-        q[1] = q0
+        # two single calls (the same bits as one batch of the three points, whose
+        # fixed cost is many times theirs)
+        q_minus = np.asarray(arm.inverse(pts[0], swivel, limits=limits))[:4]
+        q_plus = np.asarray(arm.inverse(pts[2], swivel, limits=limits))[:4]
     except (JointLimitError, UnreachableError, SingularConfigurationError):
         # the extrapolated neighbours leave the reach or the limits (a wrist trajectory
         # that is not smooth at its start): start at rest
         return q0, np.zeros(4), np.zeros(4)
-    q_minus, q0, q_plus = _unwrap_to(q[0], q[1]), q[1], _unwrap_to(q[2], q[1])
+    q_minus, q_plus = _unwrap_to(q_minus, q0), _unwrap_to(q_plus, q0)
     return q0, (q_plus - q_minus) / (2 * dt), (q_plus - 2 * q0 + q_minus) / (dt * dt)
 
 
