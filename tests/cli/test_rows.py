@@ -135,3 +135,35 @@ def test_view_names_the_data_row_of_a_value_that_is_not_a_number(tmp_path, capsy
     err = capsys.readouterr().err
     assert code == 2 and "data row 2" in err
     only_data_rows(err)
+
+
+def _text_csv(path, lines):
+    path.write_text("time,wrist_x,wrist_y,wrist_z\n" + "".join(f"{x}\n" for x in lines),
+                    encoding="utf-8")
+    return path
+
+
+def test_swivel_names_the_data_row_of_a_row_with_too_many_values(tmp_path, capsys):
+    rows = ["0,0.15,0.25,-0.25", "0.01,0.15,0.25,-0.25", "0.02,0.15,0.25,-0.25,7",
+            "0.03,0.15,0.25,-0.25"]
+    err = swivel_error(tmp_path, capsys, _text_csv(tmp_path / "rag.csv", rows))
+    assert "data row 3 has 5" in err, err
+    only_data_rows(err)
+
+
+def test_a_blank_line_inside_the_data_is_named_and_numbered_as_the_spreadsheet_shows_it(
+        tmp_path, capsys):
+    t, w = reach(n=12)
+    rows = [",".join(repr(float(v)) for v in (tt, *ww)) for tt, ww in zip(t, w, strict=True)]
+    err = swivel_error(tmp_path, capsys, _text_csv(tmp_path / "gap.csv",
+                                                   rows[:4] + [""] + rows[4:]))
+    # the fifth line below the header, not "data row 4" of the numbers read
+    assert "data row 5 is empty" in err, err
+
+
+def test_blank_lines_at_the_end_of_the_file_are_ignored(tmp_path):
+    t, w = reach(n=12)
+    rows = [",".join(repr(float(v)) for v in (tt, *ww)) for tt, ww in zip(t, w, strict=True)]
+    src = _text_csv(tmp_path / "trail.csv", rows + ["", ""])
+    assert main(["swivel", str(src), "-o", str(tmp_path / "o.csv")]) == 0
+    assert len((tmp_path / "o.csv").read_text().splitlines()) == 1 + len(t)

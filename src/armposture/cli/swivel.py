@@ -131,8 +131,10 @@ def _read(path: str):
         with handle:
             # every cell as text first is slower; the C parser gives float64 columns
             # directly and only a column with text in it comes back as objects
+            # blank lines are kept (as empty rows), so that row i of the frame is data
+            # row i + 1 of the file, as a spreadsheet shows it
             frame = pd.read_csv(handle, engine="c", keep_default_na=False, na_values=[""],
-                                skipinitialspace=False)
+                                skipinitialspace=False, skip_blank_lines=False)
     except OSError as exc:
         raise DataFileError(f"cannot read {shown}: {exc}") from None
     except UnicodeDecodeError:
@@ -145,7 +147,7 @@ def _read(path: str):
         import re
 
         found = re.search(r"Expected (\d+) fields in line (\d+), saw (\d+)", str(exc))
-        where = (f": line {found[2]} of the file has {found[3]}, the header {found[1]}"
+        where = (f": data row {int(found[2]) - 1} has {found[3]}, the header {found[1]}"
                  if found else f" ({str(exc).strip()})")
         raise DataFileError(f"{shown}: every row must have the header's number of "
                             f"values{where}.") from None
@@ -180,6 +182,16 @@ def _read(path: str):
             else:
                 out[k] = float(v)
         cols[name] = out
+    empty = np.logical_and.reduce([np.isnan(c) for c in cols.values()])
+    if empty.any():  # blank lines: harmless at the end of the file, an error inside it
+        last = len(empty) - int(np.argmin(empty[::-1])) if not empty.all() else 0
+        if empty[:last].any():
+            raise DataFileError(
+                f"{shown}: data row {int(np.flatnonzero(empty[:last])[0]) + 1} is empty (a "
+                "blank line); remove the blank lines between the rows.")
+        if last == 0:
+            raise DataFileError(f"{shown}: needs a header and at least one data row.")
+        cols = {name: c[:last] for name, c in cols.items()}
     out_cols = {"time": cols["time"],
                 "wrist": np.stack([cols[f"wrist_{a}"] for a in "xyz"], axis=1)}
     for part in ("shoulder", "elbow"):
