@@ -184,3 +184,65 @@ def test_skipping_roots_without_a_possible_posture_changes_no_answer(tmp_path):
     assert pruned == full
     moved = sum(line.split()[0] == "1" for line in full)
     assert moved > 1500, moved
+
+
+C2_DRIVER = r"""
+#include <stdio.h>
+#include "armposture_c2.h"
+int main(void) {
+    armposture_c2_state st;
+    armposture_c2_scratch scratch;
+    double w[3], dt, r[18];
+    int j;
+    if (scanf("%lf %lf", &st.phi_prev, &st.phi_before) != 2) return 1;
+    st.has_before = 0.0;
+    for (j = 0; j < 4; ++j) if (scanf("%lf", &st.q[j]) != 1) return 1;
+    for (j = 0; j < 4; ++j) if (scanf("%lf", &st.qd[j]) != 1) return 1;
+    for (j = 0; j < 4; ++j) if (scanf("%lf", &st.tau[j]) != 1) return 1;
+    while (scanf("%lf %lf %lf %lf", &w[0], &w[1], &w[2], &dt) == 4) {
+        int code = armposture_c2_update(&st, w, dt, &scratch, r);
+        printf("%d", code);
+        for (j = 0; j < 18; ++j) printf(" %.17g", r[j]);
+        printf("\n");
+    }
+    return 0;
+}
+"""
+
+
+def test_criterion_two_step_in_c_follows_the_numpy_criterion_two(tmp_path, monkeypatch):
+    """The exported Criterion II step (state in the caller's struct), stepped along a
+    reach from the first sample's state, against criterion_two on its NumPy path
+    (Fan + the vectorised Newton-Euler: other arithmetic)."""
+    from armposture.criteria import criterion_two
+    from armposture.criteria.export_c import export_criterion_two_c
+
+    export_criterion_two_c(tmp_path)
+    (tmp_path / "main.c").write_text(C2_DRIVER)
+    exe = tmp_path / "main"
+    subprocess.run([CC, "-O2", "-std=c99", "-o", str(exe), str(tmp_path / "main.c"),
+                    str(tmp_path / "armposture_c2.c"), "-lm"], check=True,
+                   capture_output=True, text=True)
+    arm = armposture.load_exo_ul7("right")
+    t = np.arange(0.0, 0.605, 0.01)
+    s = t / 0.6
+    a, b = np.array([0.15, 0.25, -0.25]), np.array([-0.05, 0.40, 0.05])
+    wrist = a + (10 * s**3 - 15 * s**4 + 6 * s**5)[:, None] * (b - a)
+    monkeypatch.setenv("ARMPOSTURE_NATIVE", "0")
+    ref = criterion_two(arm, t, wrist, -0.3)
+    first = [ref.swivel[0], 0.0, *ref.q[0, :4], *ref.qd[0], *ref.torque[0]]
+    lines = [" ".join(repr(float(v)) for v in first)]
+    lines += [" ".join(repr(float(v)) for v in (*ref.wrist[k], t[k] - t[k - 1]))
+              for k in range(1, len(t))]
+    out = subprocess.run([str(exe)], input="\n".join(lines), capture_output=True, text=True,
+                         check=True).stdout.splitlines()
+    rows = np.array([[float(v) for v in line.split()] for line in out])
+    assert rows.shape == (len(t) - 1, 19)
+    assert np.all(rows[:, 0] == 0)
+    np.testing.assert_allclose(rows[:, 1], ref.swivel[1:], rtol=0, atol=1e-10)
+    np.testing.assert_allclose(rows[:, 2], ref.work, rtol=1e-9, atol=1e-12)
+    dq = np.remainder(rows[:, 3:7] - ref.q[1:, :4] + np.pi, 2 * np.pi) - np.pi
+    assert np.max(np.abs(dq)) <= 1e-10
+    np.testing.assert_allclose(rows[:, 7:11], ref.qd[1:], rtol=1e-8, atol=1e-8)
+    np.testing.assert_allclose(rows[:, 11:15], ref.qdd[1:], rtol=1e-6, atol=1e-6)
+    np.testing.assert_allclose(rows[:, 15:19], ref.torque[1:], rtol=1e-8, atol=1e-8)

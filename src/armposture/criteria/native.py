@@ -151,10 +151,13 @@ int armposture_c2_prepare(const double *in, double *p) {
    swivel angle at the previous sample and the one before it (has_before 0 at the
    first step), the previous joints q1..q4 [rad], their rates [rad/s] and torques
    [N m] (by joint, 0 for the joints outside the cost). */
+#ifndef ARMPOSTURE_C2_STATE_DEFINED
+#define ARMPOSTURE_C2_STATE_DEFINED
 typedef struct {
     double phi_prev, phi_before, has_before;
     double q[4], qd[4], tau[4];
 } armposture_c2_state;
+#endif
 
 /* numpy.argmin over n values at the given stride: the first minimum, or the first NaN */
 static int ap_argmin(const double *c, int n, int stride) {
