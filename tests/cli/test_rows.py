@@ -167,3 +167,11 @@ def test_blank_lines_at_the_end_of_the_file_are_ignored(tmp_path):
     src = _text_csv(tmp_path / "trail.csv", rows + ["", ""])
     assert main(["swivel", str(src), "-o", str(tmp_path / "o.csv")]) == 0
     assert len((tmp_path / "o.csv").read_text().splitlines()) == 1 + len(t)
+
+
+def test_view_counts_blank_lines_in_the_data_row_numbers(tmp_path, capsys):
+    src = tmp_path / "q.csv"
+    src.write_text("q1,q2,q3,q4,q5,q6,q7\n0,0,0,1,0,0,0\n\n0,0,x,1,0,0,0\n", encoding="utf-8")
+    code = main(["view", "--csv", str(src), "--export", str(tmp_path / "v.html")])
+    err = capsys.readouterr().err
+    assert code == 2 and "data row 3" in err, err  # the blank line is data row 2

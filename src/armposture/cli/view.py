@@ -102,12 +102,22 @@ def _read_csv(path: str, nq: int):
 
     shown = "standard input" if path == "-" else path
 
+    def read(handle) -> tuple[list[dict], list[int]]:
+        # the data row of each row as the file has it: its line, minus the header's
+        # (csv skips blank lines; a spreadsheet numbers them)
+        reader = csv.DictReader(handle)
+        got, lines = [], []
+        for row in reader:
+            got.append(row)
+            lines.append(reader.line_num - 1)
+        return got, lines
+
     try:
         if path == "-":
-            rows = list(csv.DictReader(sys.stdin))
+            rows, lines = read(sys.stdin)
         else:
             with open(path, newline="", encoding="utf-8") as handle:
-                rows = list(csv.DictReader(handle))
+                rows, lines = read(handle)
     except OSError as exc:
         raise DataFileError(f"cannot read {shown}: {exc}") from exc
     if not rows:
@@ -126,7 +136,7 @@ def _read_csv(path: str, nq: int):
         )
     groups: dict[str, list[list[float]]] = {}
     numbers: dict[str, list[int]] = {}
-    for k, row in enumerate(rows, start=1):
+    for k, row in zip(lines, rows, strict=True):
         try:
             values = [float(row[c]) * factor for c in cols]
         except (TypeError, ValueError) as exc:
