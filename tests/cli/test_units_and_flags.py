@@ -128,3 +128,20 @@ def test_a_bad_option_value_is_named_by_its_flag(argv, flag, tmp_path, capsys):
     # the library's own argument names, not preceded by the flag's dashes
     assert not re.search(r"(?<!-)\b(?:body_mass|upper_arm_length|height =|weight must)", err), err
     assert flag in err, err
+
+
+@pytest.mark.parametrize("library, printed", [
+    ("x has no time column (or a single row); pass rate=... [Hz]",
+     "x has no time column (or a single row)"),
+    ("x: duplicate marker names ['a']; pass keep_prefix=True", "x: duplicate marker names ['a']"),
+    ("x has no POINT:UNITS parameter; pass units='mm' or units='m'.",
+     "x has no POINT:UNITS parameter."),
+    ("x: add a first line '# units: mm' or pass units='mm' / units='m'.",
+     "x: add a first line '# units: mm'."),
+    ("choose another angle (see Arm.feasible_swivel, Arm.nearest_feasible) or pass "
+     "limits='ignore'.", "choose another angle."),
+])
+def test_python_only_remedies_without_a_flag_are_left_out(library, printed):
+    from armposture.exceptions import DataFileError
+
+    assert cli_message(DataFileError(library), argparse.ArgumentParser()) == printed

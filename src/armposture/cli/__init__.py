@@ -82,7 +82,10 @@ _LEADING_NAME = re.compile(r"([a-z][a-z_]*)( = | must | is )")
 _LIBRARY_NAMES = {"body_mass": "mass", "upper_arm_length": "upper_arm",
                   "forearm_length": "forearm"}
 #: "or pass limits='ignore'" (a keyword of the Python API that no flag sets)
-_PYTHON_REMEDY = re.compile(r"""[,;]?\s*(?:or )?pass [a-z_]+\s*=\s*['"][\w-]+['"]""")
+_VALUE = r"""(?:'[^']*'|"[^"]*"|\.\.\.|[\w.]+)"""
+_PYTHON_REMEDY = re.compile(
+    rf"""[,;]?\s*(?:or )?pass [a-z_]+\s*=\s*{_VALUE}(?:\s*(?:/|or)\s*(?:[a-z_]+\s*=\s*)?"""
+    rf"""{_VALUE})*(?: \[\w+\])?""")
 #: "(see Arm.feasible_swivel, Arm.nearest_feasible)" (the Python API)
 _API_REFERENCE = re.compile(r"\s*\(see (?:[A-Za-z_]+\.[a-z_]+(?:, )?)+\)")
 
