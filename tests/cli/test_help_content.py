@@ -77,3 +77,11 @@ def test_the_humans_help_names_the_files_of_its_output():
     text = help_of("humans")
     for name in written:
         assert name.replace("<trial>", "") in text.replace("<trial>", ""), name
+
+
+@pytest.mark.parametrize("command", COMMANDS)
+def test_the_help_fits_in_80_columns_above_its_examples(command, monkeypatch):
+    monkeypatch.setenv("COLUMNS", "80")  # argparse wraps the options to the terminal
+    text = parser_of(command).format_help().split("\nexamples:\n")[0]
+    long = [line for line in text.splitlines() if len(line) > 80]
+    assert not long, long

@@ -18,7 +18,8 @@ DESCRIPTION = """\
 The drawing study of Soechting and Terzuolo (1986): random sinusoidal arm-angle
 motions (24^3 phase combinations x 100 draws; a 30-deg grid x 20 draws with
 --quick) and the orientation of their planes (Figs 8-11), then the inverse: the
-EXO-UL7 joint trajectories that draw requested planes (azimuth, elevation, slant).
+EXO-UL7 joint trajectories that draw requested planes (azimuth, elevation,
+slant).
 
 Output (DIR, a folder): CSV tables (angles in deg, positions in m, base frame:
 origin at the shoulder, x right, y forward, z up), a JSON summary

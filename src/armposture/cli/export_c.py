@@ -23,17 +23,18 @@ from pathlib import Path
 from ._common import add_arm_options, add_subcommand, folder
 
 DESCRIPTION = """\
-Write Criterion I with the exact nearest feasible posture as dependency-free C99 for
-a controller: DIR/armposture_swivel.h and DIR/armposture_swivel.c (math.h only, no
-allocation), the arm's parameters built in. The function
+Write Criterion I with the exact nearest feasible posture as dependency-free
+C99 for a controller: DIR/armposture_swivel.h and DIR/armposture_swivel.c
+(math.h only, no allocation), the arm's parameters built in. The function
 
   int armposture_swivel_one(const double wrist[3], double *swivel, double q[4]);
 
-takes the wrist centre [m] in the arm's base frame (origin at the shoulder, x right,
-y forward, z up) and returns the swivel angle [rad] and the four arm joint angles
-[rad]. Return codes: 0 ok, 1 the angle was moved to the nearest feasible one, -1 out
-of reach, -2 no posture inside the joint limits, -3 singular. Prints the paths of
-the two files, then a one-line summary on standard error."""
+takes the wrist centre [m] in the arm's base frame (origin at the shoulder, x
+right, y forward, z up) and returns the swivel angle [rad] and the four arm
+joint angles [rad]. Return codes: 0 ok, 1 the angle was moved to the nearest
+feasible one, -1 out of reach, -2 no posture inside the joint limits, -3
+singular. Prints the paths of the two files, then a one-line summary on
+standard error."""
 
 EXAMPLES = """\
 armposture export-c -o firmware/

@@ -12,28 +12,30 @@ from ._common import add_subcommand, folder
 
 DESCRIPTION = """\
 The measured swivel angles of real humans (the UE-ADL motion-capture database:
-activities of daily living, Vicon Nexus) against Criterion I, Criterion II, their
-combination and fitted estimators, per trial and per task.
+activities of daily living, Vicon Nexus) against Criterion I, Criterion II,
+their combination and fitted estimators, per trial and per task.
 
 Input (DATA_DIR, a folder, so not '-'): the upstream layout, ADLxxx/ folders of
-Vicon Nexus CSV trials (marker positions in mm, lab frame) with ADLxxx_static.csv,
-and subjects.csv (or the upstream ADLinfo.xlsx) with the segment lengths. The
-shoulder, elbow and wrist centres are computed from the markers and expressed in
-the arm's base frame (origin at the shoulder centre, x right, y forward, z up, in
-metres; a left arm mirrored to the right-arm convention).
+Vicon Nexus CSV trials (marker positions in mm, lab frame) with
+ADLxxx_static.csv, and subjects.csv (or the upstream ADLinfo.xlsx) with the
+segment lengths. The shoulder, elbow and wrist centres are computed from the
+markers and expressed in the arm's base frame (origin at the shoulder centre, x
+right, y forward, z up, in metres; a left arm mirrored to the right-arm
+convention).
 
 Output (OUT_DIR, a folder):
   trials/<trial>.csv   time [s], measured and estimated swivel angles
-                       (swivel_<estimator>_rad [rad]), wrist_x,y,z [m, base frame]
+                       (swivel_<estimator>_rad [rad]), wrist_x,y,z [m, base
+                       frame]
   metrics.json         per trial: task, side, RMS error per estimator [deg];
                        summaries per task, estimator and subject; the trials not
                        processed, with their reasons
   summary_by_task.csv, consistency.csv, unprocessable.csv, PNG figures
-Prints the RMS error per task and estimator (mean and SD over trials, deg), then a
-one-line summary on standard error.
+Prints the RMS error per task and estimator (mean and SD over trials, deg),
+then a one-line summary on standard error.
 
---quick keeps every second frame (50 Hz, for Criterion II's speed) and repeats 1
-and 2 only."""
+--quick keeps every second frame (50 Hz, for Criterion II's speed) and repeats
+1 and 2 only."""
 
 EXAMPLES = """\
 armposture humans ../shared/data/ue_adl -o out/humans --quick

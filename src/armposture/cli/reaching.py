@@ -20,25 +20,25 @@ from ._common import add_study_subcommand
 
 DESCRIPTION = """\
 Posture statistics of paper 004 (posture consistency, systematic error, p_TJ,
-MEAN_target) for the measured swivel angle and for Criterion I, Criterion II and
-their combination.
+MEAN_target) for the measured swivel angle and for Criterion I, Criterion II
+and their combination.
 
-Without --recording: simulates the 8-session, 44-target reaching protocol of paper
-004 section 4 with simulated subjects (everything labelled SIMULATED).
-With --recording FILE: analyses marker recordings instead. Input formats: C3D, TRC
-(OpenSim) or CSV with columns time,<marker>_x,<marker>_y,<marker>_z (first line
-"# units: mm" or m); positions in the lab frame of the file, turned into the arm's
-base frame (origin at the shoulder, x right, y forward, z up) by the marker preset
-(--markers).
+Without --recording: simulates the 8-session, 44-target reaching protocol of
+paper 004 section 4 with simulated subjects (everything labelled SIMULATED).
+With --recording FILE: analyses marker recordings instead. Input formats: C3D,
+TRC (OpenSim) or CSV with columns time,<marker>_x,<marker>_y,<marker>_z (first
+line "# units: mm" or m); positions in the lab frame of the file, turned into
+the arm's base frame (origin at the shoulder, x right, y forward, z up) by the
+marker preset (--markers).
 
 With --recording - the recording is read from standard input (DIR/stdin/).
 
-Output (DIR, a folder): simulated, CSV tables (per target and trial, angles in deg),
-a JSON summary and PNG figures in the form of paper 004 Figs 9-17; recordings,
-DIR/<file name>/frames.csv (per frame: time [s], elbow and wrist [m, base frame],
-measured and estimated swivel angles [deg]), summary.json (errors, segment
-lengths, consistency) and swivel.png.
-Prints the statistics, then a one-line summary on standard error."""
+Output (DIR, a folder): simulated, CSV tables (per target and trial, angles in
+deg), a JSON summary and PNG figures in the form of paper 004 Figs 9-17;
+recordings, DIR/<file name>/frames.csv (per frame: time [s], elbow and wrist
+[m, base frame], measured and estimated swivel angles [deg]), summary.json
+(errors, segment lengths, consistency) and swivel.png. Prints the statistics,
+then a one-line summary on standard error."""
 
 EXAMPLES = """\
 armposture reaching -o out/reaching --quick          # simulated, 2 subjects at 25 Hz

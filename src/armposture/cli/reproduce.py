@@ -8,15 +8,16 @@ import sys
 from ._common import add_subcommand, folder
 
 DESCRIPTION = """\
-Run the reaching, criteria, drawing, wrist and humans studies and write one report:
-DIR/index.html (a summary of what is reproduced, every figure, our numbers next to
-the papers' with their differences, 3D views) and DIR/metrics.json (every number).
-The real recordings are read from $ARMPOSTURE_DATA or ../shared/data when present;
-everything else is simulated and labelled so. A report appears only when complete;
-an interrupted run leaves the previous one.
+Run the reaching, criteria, drawing, wrist and humans studies and write one
+report: DIR/index.html (a summary of what is reproduced, every figure, our
+numbers next to the papers' with their differences, 3D views) and
+DIR/metrics.json (every number). The real recordings are read from
+$ARMPOSTURE_DATA or ../shared/data when present; everything else is simulated
+and labelled so. A report appears only when complete; an interrupted run leaves
+the previous one.
 
-Prints the status of each study and the report's path, then a one-line summary on
-standard error. Exit code 1 when a study failed (the report still says why)."""
+Prints the status of each study and the report's path, then a one-line summary
+on standard error. Exit code 1 when a study failed (the report still says why)."""
 
 EXAMPLES = """\
 armposture reproduce --quick -o report  # every study small

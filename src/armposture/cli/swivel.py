@@ -19,20 +19,22 @@ if TYPE_CHECKING:
 
 DESCRIPTION = """\
 The swivel angle and the seven joint angles of the EXO-UL7 arm along a wrist
-trajectory, by Criterion I (manipulability toward the mouth, eq 99), Criterion II
-(minimum joint work per step, eqs 100-103) or their weighted combination.
+trajectory, by Criterion I (manipulability toward the mouth, eq 99), Criterion
+II (minimum joint work per step, eqs 100-103) or their weighted combination.
 
 Input (INPUT.csv, or - for standard input): a CSV file with a header and the
-columns time,wrist_x,wrist_y,wrist_z [s, m], in the arm's base frame (origin at the
-shoulder centre, x right, y forward, z up, in metres), time strictly increasing
-(uniform for Criterion II). Optional shoulder_x,shoulder_y,shoulder_z: the wrist is
-then taken relative to that shoulder (laboratory coordinates with the base frame's
-orientation). Optional elbow_x,elbow_y,elbow_z (with the shoulder columns): the
-measured swivel angle of the first row starts Criterion II, and --fit-weight fits
-the combined weight to the measured swivel angles. Rows are numbered in messages
-as a spreadsheet shows them: data row 1 is the first row below the header.
+columns time,wrist_x,wrist_y,wrist_z [s, m], in the arm's base frame (origin at
+the shoulder centre, x right, y forward, z up, in metres), time strictly
+increasing (uniform for Criterion II). Optional
+shoulder_x,shoulder_y,shoulder_z: the wrist is then taken relative to that
+shoulder (laboratory coordinates with the base frame's orientation). Optional
+elbow_x,elbow_y,elbow_z (with the shoulder columns): the measured swivel angle
+of the first row starts Criterion II, and --fit-weight fits the combined weight
+to the measured swivel angles. Rows are numbered in messages as a spreadsheet
+shows them: data row 1 is the first row below the header.
 
-Output (OUTPUT.csv, or - for standard output): one row per input row, the columns
+Output (OUTPUT.csv, or - for standard output): one row per input row, the
+columns
   time          [s], as read
   swivel_rad    the swivel angle [rad]
   q1 ... q7     the joint angles [rad], every posture inside the joint limits
@@ -40,11 +42,11 @@ Output (OUTPUT.csv, or - for standard output): one row per input row, the column
                 one (--on-infeasible nearest, the default), else 0
   wrist_moved   1 where the wrist was out of reach and moved onto the reachable
                 shell (--on-unreachable nearest), else 0
-  singular      1 where Criterion I or the swivel angle is undefined (the angle is
-                held from the previous row), else 0
+  singular      1 where Criterion I or the swivel angle is undefined (the angle
+                is held from the previous row), else 0
 written atomically; the counts and a one-line summary go to standard error.
-Parameters (mouth target, elbow choice, filter, search grid, weight) are those of
-the package's criteria/*.toml files."""
+Parameters (mouth target, elbow choice, filter, search grid, weight) are those
+of the package's criteria/*.toml files."""
 
 EXAMPLES = """\
 armposture swivel reach.csv -o reach_swivel.csv                  # Criterion I

@@ -20,13 +20,13 @@ from ._common import add_arm_options, add_subcommand
 
 DESCRIPTION = """\
 Write the URDF of one EXO-UL7 arm (kinematics of paper 004, 7 joints). Segment
-lengths come from the height (de Leva 1996) unless --upper-arm and --forearm are
-given; masses and inertias from the body mass. Base frame: origin at the shoulder
-centre, x right, y forward, z up [m]; the fixed frames shoulder, elbow, wrist and
-hand name the joint centres for armposture.load_arm.
+lengths come from the height (de Leva 1996) unless --upper-arm and --forearm
+are given; masses and inertias from the body mass. Base frame: origin at the
+shoulder centre, x right, y forward, z up [m]; the fixed frames shoulder,
+elbow, wrist and hand name the joint centres for armposture.load_arm.
 
-Output: one URDF (XML) file, or standard output with -o -; a one-line summary on
-standard error."""
+Output: one URDF (XML) file, or standard output with -o -; a one-line summary
+on standard error."""
 
 EXAMPLES = """\
 armposture urdf --side right --mass 75 --height 1.75 -o exo_ul7_right.urdf

@@ -24,27 +24,28 @@ import time
 from ._common import add_arm_options, add_subcommand
 
 DESCRIPTION = """\
-Show arm postures in a 3D viewer (meshcat in the browser, served on 127.0.0.1 only):
-each posture is an arm in its own colour with a legend, with its elbow circle (all
-elbow positions for that wrist) and swivel angle, the mouth target and, on request,
-the manipulability ellipsoid. Positions are in the arm's base frame: origin at the
-shoulder centre, x right, y forward, z up, in metres.
+Show arm postures in a 3D viewer (meshcat in the browser, served on 127.0.0.1
+only): each posture is an arm in its own colour with a legend, with its elbow
+circle (all elbow positions for that wrist) and swivel angle, the mouth target
+and, on request, the manipulability ellipsoid. Positions are in the arm's base
+frame: origin at the shoulder centre, x right, y forward, z up, in metres.
 
 Postures come from one of:
-  --wrist X Y Z   the Criterion I prediction toward the mouth for this wrist centre
-                  [m] (default 0.15 0.4 -0.2), and with --swivel-deg further postures
-                  at given swivel angles [deg];
+  --wrist X Y Z   the Criterion I prediction toward the mouth for this wrist
+                  centre [m] (default 0.15 0.4 -0.2), and with --swivel-deg
+                  further postures at given swivel angles [deg];
   --q-deg Q1..Q7  one posture from its joint angles [deg];
-  --csv FILE      joint angles, one row per frame: columns q1..q7 [rad] or
-                  q1_deg..q7_deg [deg], optional column posture (measured,
-                  criterion_1, criterion_2, combined or any name) grouping the rows
-                  into arms; several rows of one arm play as an animation.
+  --csv FILE      joint angles, one row per frame (- for standard input):
+                  columns q1..q7 [rad] or q1_deg..q7_deg [deg], optional column
+                  posture (measured, criterion_1, criterion_2, combined or any
+                  name) grouping the rows into arms; several rows of one arm
+                  play as an animation (the output of armposture swivel works).
 
 Joint limits: a posture outside the arm's joint limits (a criterion may predict
-one) is still drawn, labelled "... (outside the joint limits)" in the legend, and
-one warning per joint goes to standard error with the joint, its angle and its
-limits [deg]. With --within-limits such a posture is refused instead (an error,
-non-zero exit).
+one) is still drawn, labelled "... (outside the joint limits)" in the legend,
+and one warning per joint goes to standard error with the joint, its angle and
+its limits [deg]. With --within-limits such a posture is refused instead (an
+error, non-zero exit).
 
 Prints the viewer's address (or the page written with --export)."""
 

@@ -17,14 +17,15 @@ DESCRIPTION = """\
 The wrist studies of Campolo et al. and Tagliamonte et al.: Donders surfaces of
 simulated subjects playing the clock game hand-held and attached to a simulated
 InMotion3 wrist robot (motors off, gravity compensation, force control), the
-identification of the robot's PS axis, its perceived inertia and Table I, and the
-Donders fits of the real recordings (wheelchair racing, drill postures) when the
-data folder is found.
+identification of the robot's PS axis, its perceived inertia and Table I, and
+the Donders fits of the real recordings (wheelchair racing, drill postures)
+when the data folder is found.
 
-Output (DIR, a folder): CSV tables (Donders coefficients C1-C6 without unit, for
-the rotation vector tan(theta/2) * axis of the hand in the forearm; torques in N m;
-inertias in kg m^2), a JSON summary (wrist_results.json) and PNG figures. Prints the
-main numbers next to the papers', then a one-line summary on standard error."""
+Output (DIR, a folder): CSV tables (Donders coefficients C1-C6 without unit,
+for the rotation vector tan(theta/2) * axis of the hand in the forearm; torques
+in N m; inertias in kg m^2), a JSON summary (wrist_results.json) and PNG
+figures. Prints the main numbers next to the papers', then a one-line summary
+on standard error."""
 
 EXAMPLES = """\
 armposture wrist -o out/wrist --quick
