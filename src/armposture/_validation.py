@@ -24,7 +24,7 @@ import math
 import numbers
 import operator
 import os
-from collections.abc import Iterable
+from collections.abc import Iterable, Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -42,13 +42,16 @@ __all__ = [
     "as_text",
     "check_finite",
     "check_tolerance",
-    "check_range",
     "as_path",
     "as_rotation_matrices",
     "side_sign",
     "check_fields",
     "check_instance",
     "as_generator",
+    "as_flag",
+    "as_instances",
+    "as_names",
+    "as_number_list",
 ]
 
 
@@ -189,40 +192,6 @@ def as_broadcast_vectors(size: int = 3, **named: Any) -> list[np.ndarray]:
         raise ShapeError(f"shapes do not broadcast: {shapes}.") from None
 
 
-def check_range(
-    value: float,
-    name: str,
-    *,
-    low: float | None = None,
-    high: float | None = None,
-    low_open: bool = False,
-    high_open: bool = False,
-    unit: str = "",
-) -> float:
-    """Raise :class:`InputError` when ``value`` is outside ``[low, high]``.
-
-    Args:
-        value: the number (already a float).
-        name: argument name used in messages.
-        low: lower bound (None: unbounded).
-        high: upper bound (None: unbounded).
-        low_open: exclude ``low`` itself.
-        high_open: exclude ``high`` itself.
-        unit: unit written after the numbers in the message (``"m"``, ``"Hz"``).
-
-    Returns:
-        ``value`` unchanged.
-    """
-    u = f" {unit}" if unit else ""
-    if low is not None and (value < low or (low_open and value == low)):
-        rel = ">" if low_open else ">="
-        raise InputError(f"{name} must be {rel} {low:g}{u}, got {value:g}{u}.")
-    if high is not None and (value > high or (high_open and value == high)):
-        rel = "<" if high_open else "<="
-        raise InputError(f"{name} must be {rel} {high:g}{u}, got {value:g}{u}.")
-    return value
-
-
 def as_float(
     value: Any,
     name: str,
@@ -240,11 +209,11 @@ def as_float(
         value: a real number (int, float, numpy scalar or 0-d array).
         name: argument name used in messages.
         finite: refuse NaN and inf (a NaN would pass every range check silently).
-        low: lower bound (None: unbounded), see :func:`check_range`.
+        low: lower bound (None: unbounded).
         high: upper bound (None: unbounded).
         low_open: exclude ``low`` itself.
         high_open: exclude ``high`` itself.
-        unit: unit used in messages.
+        unit: unit written after the numbers in messages (``"m"``, ``"Hz"``).
 
     Returns:
         The value as ``float``.
@@ -271,9 +240,14 @@ def as_float(
         raise NonFiniteError(f"{name} must be a finite number, got {out!r}.")
     if np.isnan(out) and (low is not None or high is not None):
         raise NonFiniteError(f"{name} must be a number, got NaN.")
-    return check_range(
-        out, name, low=low, high=high, low_open=low_open, high_open=high_open, unit=unit
-    )
+    u = f" {unit}" if unit else ""
+    if low is not None and (out < low or (low_open and out == low)):
+        rel = ">" if low_open else ">="
+        raise InputError(f"{name} must be {rel} {low:g}{u}, got {out:g}{u}.")
+    if high is not None and (out > high or (high_open and out == high)):
+        rel = "<" if high_open else "<="
+        raise InputError(f"{name} must be {rel} {high:g}{u}, got {out:g}{u}.")
+    return out
 
 
 def check_tolerance(value: Any, name: str, *, unit: str = "") -> float:
@@ -518,3 +492,107 @@ def side_sign(side: str) -> float:
     if side == "left":
         return -1.0
     raise InputError(f"side must be 'right' or 'left', got {side!r}.")
+
+
+def _what(value: Any) -> str:
+    return "None" if value is None else f"{type(value).__name__} {_describe(value)}"
+
+
+def as_flag(value: Any, name: str) -> bool:
+    """Check a yes/no argument: ``True`` or ``False`` (a numpy bool too).
+
+    Text such as ``"no"`` and numbers such as ``0`` are refused: as truth values they
+    would pass silently (``bool("no")`` is true).
+
+    Args:
+        value: the flag.
+        name: argument name used in messages.
+
+    Returns:
+        The flag as ``bool``.
+
+    Raises:
+        InputError: anything else.
+    """
+    if isinstance(value, bool | np.bool_):
+        return bool(value)
+    raise InputError(f"{name} must be True or False, got {_what(value)}.")
+
+
+def _as_list(value: Any, name: str, what: str, *, empty: bool) -> list[Any]:
+    """A list, tuple or 1-d array as a list (not text, not a mapping, not a scalar)."""
+    if value is None:
+        raise InputError(f"{name} is None; pass a list of {what}.")
+    if isinstance(value, str | bytes | Mapping) or not isinstance(value, Sequence | np.ndarray):
+        raise InputError(f"{name} must be a list of {what}, got {_what(value)}.")
+    items = list(value)
+    if not items and not empty:
+        raise InputError(f"{name} is empty; pass at least one of {what}.")
+    return items
+
+
+def as_instances(
+    value: Any, name: str, cls: type | tuple[type, ...], *, empty: bool = True
+) -> list[Any]:
+    """Check a list (or tuple) of objects of one type: trials, subjects, conditions.
+
+    Args:
+        value: the sequence.
+        name: argument name used in messages (``name[i]`` for an item).
+        cls: the type of every item (or a tuple of types).
+        empty: allow an empty sequence.
+
+    Returns:
+        The items as a list.
+
+    Raises:
+        InputError: None, text, a mapping or a scalar; an item of another type; an
+            empty sequence with ``empty=False``.
+    """
+    names = " or ".join(c.__name__ for c in (cls if isinstance(cls, tuple) else (cls,)))
+    items = _as_list(value, name, names, empty=empty)
+    for i, item in enumerate(items):
+        check_instance(item, f"{name}[{i}]", cls)
+    return items
+
+
+def as_names(
+    value: Any, name: str, choices: Iterable[str], *, empty: bool = True
+) -> tuple[str, ...]:
+    """Check a list of names, each one of ``choices`` (estimators, hold modes).
+
+    A bare text is refused (``"one"`` would be read letter by letter).
+
+    Args:
+        value: the names.
+        name: argument name used in messages.
+        choices: the allowed names.
+        empty: allow an empty list.
+
+    Returns:
+        The names as a tuple.
+
+    Raises:
+        InputError: not a list of text, or a name not among ``choices``.
+    """
+    options = list(choices)
+    items = _as_list(value, name, "names (" + ", ".join(map(repr, options)) + ")", empty=empty)
+    return tuple(as_choice(item, f"{name}[{i}]", options) for i, item in enumerate(items))
+
+
+def as_number_list(
+    value: Any, name: str, *, low: float | None = None, unit: str = ""
+) -> tuple[float, ...]:
+    """Check a non-empty list of finite real numbers (scales, lever arms, seeds).
+
+    Args:
+        value: the numbers (a list, tuple or 1-d array).
+        name: argument name used in messages (``name[i]`` for an item).
+        low: smallest allowed value (None: unbounded).
+        unit: unit used in messages.
+
+    Returns:
+        The numbers as a tuple of ``float``.
+    """
+    items = _as_list(value, name, "numbers", empty=False)
+    return tuple(as_float(v, f"{name}[{i}]", low=low, unit=unit) for i, v in enumerate(items))

@@ -55,6 +55,15 @@ BAD_VARIANTS: dict[str, tuple[str, ...]] = {
     "non-negative": ("None", "text", "complex", "nan", "inf", "negative", "bool"),
     "dataset name": ("None", "number", "unknown text"),
     "trial name": ("None", "number", "unknown text"),
+    # third round (_cases_cover.py)
+    "flag": ("None", "text", "number"),  # a bool: 'no' or 0 would pass as a truth value
+    "sequence": ("None", "text", "number", "wrong items"),
+    "non-empty sequence": ("None", "text", "number", "wrong items", "empty list"),
+    "choices": ("text", "unknown items"),  # a list of names (None: all of them)
+    "numbers": ("None", "text", "nan", "inf", "empty list"),
+    "lag": ("None", "text", "complex", "nan", "inf", "array", "off grid"),  # [deg]
+    "optional points": ("text", "complex", "nan", "inf", "wrong shape"),
+    "output folder": ("None",),  # a missing folder is created
 }
 
 
@@ -962,9 +971,10 @@ def _specs() -> list[Spec]:
 @cache
 def specs() -> tuple[Spec, ...]:
     """Every spec (built once)."""
+    from ._cases_cover import _cover_specs
     from ._cases_more import _more_specs
 
-    return tuple(_specs() + _more_specs())
+    return tuple(_specs() + _more_specs() + _cover_specs())
 
 
 def argument_cases() -> list[tuple[str, str, str]]:

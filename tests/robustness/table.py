@@ -48,19 +48,33 @@ VARIANT_CLASSES = {
     "garbage": "bad files (None, missing, a folder, empty, random bytes)",
     "decreasing": "time columns that decrease",
     "a file": "bad files (None, missing, a folder, empty, random bytes)",
+    "wrong items": _TYPES,
+    "unknown items": _TYPES,
+    "empty list": "empty sequences (no trials, no loads, no seeds)",
+    "off grid": "out of range (zero, negative, fractional counts, booleans)",
 }
+
+
+#: The row of the cases that fail today (run as xfail; not counted in the total).
+GAPS = "known gaps: cases that fail today (xfail, not in the total)"
 
 
 def rows() -> list[tuple[str, int, str]]:
     """(class, number of distinct cases, where it is tested)."""
     by_class: dict[str, int] = {}
     kinds = {sp.name: sp.kinds for sp in specs()}
+    known = {sp.name: sp.known for sp in specs()}
+    gaps = 0
     for name, arg, variant in argument_cases():
+        if (arg, variant) in known[name]:
+            gaps += 1  # runs as xfail: a gap, not a passing case
+            continue
         cls = VARIANT_CLASSES[variant]
         if variant == "None" and kinds[name][arg].endswith(("path", "folder")):
             cls = VARIANT_CLASSES["missing"]
         by_class[cls] = by_class.get(cls, 0) + 1
     out = [(cls, n, "test_bad_arguments.py (hypothesis)") for cls, n in sorted(by_class.items())]
+    out.append((GAPS, gaps, "test_bad_arguments.py (hypothesis)"))
     out += [(c, n, "test_issue_cases.py") for c, n in test_issue_cases.CASE_CLASSES.items()]
     out += [(c, n, "test_c3d_fuzz.py") for c, n in test_c3d_fuzz.CASE_CLASSES.items()]
     out += [(c, n, "test_wrist_c3d.py") for c, n in test_wrist_c3d.CASE_CLASSES.items()]
@@ -77,7 +91,7 @@ def table() -> str:
     total = 0
     for cls, n, where in rows():
         lines.append(f"| {cls} | {n} | `{where}` |")
-        total += n
+        total += 0 if cls == GAPS else n
     lines.append(f"| **total** | **{total}** | |")
     n_specs = len(specs())
     n_args = sum(len(sp.kinds) for sp in specs())

@@ -103,6 +103,14 @@ def bad_values(kind: str, variant: str, good, tmp_path) -> st.SearchStrategy:
         return st.sampled_from(["up", "middle", "RIGHTT", "", "lft"])
     if variant == "number":
         return st.integers(0, 5)
+    if variant == "wrong items":
+        return st.sampled_from([["abc"], [b"x"], [[None]]])
+    if variant == "unknown items":
+        return st.sampled_from([["no_such_name"], ["one", "zzz"]])
+    if variant == "empty list":
+        return st.just([])
+    if variant == "off grid":
+        return st.sampled_from([7.5, 181.0, -0.5])
     if variant == "decreasing":
         return st.just(np.asarray(arr)[::-1].copy())
     if variant == "wrong length":
@@ -205,4 +213,7 @@ _DEFAULTS = {
     "text": "m",
     "optional text": "m",
     "side": "right",
+    "non-negative": 0.01,
+    "optional points": np.array([0.0, 0.3, 0.2]),
+    "lag": 180.0,
 }

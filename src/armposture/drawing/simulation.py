@@ -29,7 +29,7 @@ from types import MappingProxyType
 
 import numpy as np
 
-from .._validation import as_float, as_int
+from .._validation import as_float, as_int, check_instance
 from ..exceptions import InputError
 from .kinematics import derivatives_from_spectrum
 from .plane import (
@@ -115,6 +115,7 @@ class RandomRanges:
                                  for k, (a, b) in PAPER_RANGES_DEG.items()})
 
     def __post_init__(self) -> None:
+        check_instance(self.bounds, "bounds", Mapping)
         missing = [n for n in _NAMES if n not in self.bounds]
         extra = [n for n in self.bounds if n not in _NAMES]
         if missing or extra:

@@ -24,12 +24,15 @@ counted) from every statistic.
 
 from __future__ import annotations
 
+import functools
 import warnings
 from collections.abc import Sequence
 from typing import Any
 
 import numpy as np
 
+from .._validation import as_float, as_number_list, check_instance
+from ..exceptions import InputError
 from ..kinematics.angles import wrap_angle_closed_below
 from .simulation import SimulationResult
 
@@ -54,6 +57,7 @@ def _quiet(func: Any) -> Any:
 
     The empty slices are the degenerate phase combinations (no plane), which stay NaN.
     """
+    @functools.wraps(func)
     def wrapped(*args: Any, **kwargs: Any) -> Any:
         with warnings.catch_warnings():
             warnings.simplefilter("ignore", RuntimeWarning)
@@ -66,12 +70,24 @@ def phase_index(result: SimulationResult, lag_deg: float) -> int:
     """Index of the lag ``lag_deg`` [deg] on the phase grid of ``result``.
 
     Raises:
-        ValueError: the lag is not on the grid.
+        InputError: ``result`` is not a :class:`SimulationResult`, or the lag is not a
+            finite number on the grid (the message names ``lag_deg`` and the grid).
     """
+    return _phase_index(_result(result), lag_deg, "lag_deg")
+
+
+def _result(result: Any) -> SimulationResult:
+    return check_instance(result, "result", SimulationResult)
+
+
+def _phase_index(result: SimulationResult, lag_deg: Any, name: str) -> int:
+    """:func:`phase_index` of a checked ``result``, the lag named ``name`` in messages."""
+    lag_deg = as_float(lag_deg, name, unit="deg")
     deg = np.rad2deg(result.phases)
     i = int(np.argmin(np.abs(((deg - lag_deg + 180.0) % 360.0) - 180.0)))
     if abs(((deg[i] - lag_deg + 180.0) % 360.0) - 180.0) > 1e-9:
-        raise ValueError(f"lag {lag_deg} deg is not on the phase grid {deg.tolist()}")
+        raise InputError(f"{name} = {lag_deg:g} deg is not on the phase grid of the "
+                         f"simulation {deg.tolist()} deg; pass one of those lags.")
     return i
 
 
@@ -98,7 +114,7 @@ def fig8_statistics(result: SimulationResult) -> dict[str, np.ndarray]:
         ``delta2_deg``, ``mean_abs_elevation_deg``, ``sd_abs_elevation_deg``, each
         ``(P,)``, and ``motions`` (analysed motions per lag, degenerate excluded).
     """
-    a = np.abs(np.rad2deg(result.elevation))
+    a = np.abs(np.rad2deg(_result(result).elevation))
     with np.errstate(invalid="ignore"):
         return {
             "delta2_deg": np.rad2deg(result.phases),
@@ -116,7 +132,8 @@ def fig9_maps(result: SimulationResult, delta2_deg: float) -> dict[str, np.ndarr
         ``mean_abs_azimuth_deg`` and ``axial_mean_azimuth_deg``, each ``(P, P)``
         indexed ``[i1, i3]``, and ``phases_deg`` ``(P,)``.
     """
-    chi = result.azimuth[:, phase_index(result, delta2_deg)]
+    result = _result(result)
+    chi = result.azimuth[:, _phase_index(result, delta2_deg, "delta2_deg")]
     with np.errstate(invalid="ignore"):
         mean_abs = np.rad2deg(np.nanmean(np.abs(chi), axis=-1))
     axial, _ = _axial_mean_sd(chi, axis=-1)
@@ -133,7 +150,9 @@ def fig10_curves(result: SimulationResult, delta3_deg: float,
         ``delta1_deg``, ``axial_mean_azimuth_deg``, ``axial_sd_azimuth_deg``,
         ``mean_abs_azimuth_deg``, each ``(P,)``.
     """
-    chi = result.azimuth[:, phase_index(result, delta2_deg), phase_index(result, delta3_deg)]
+    result = _result(result)
+    chi = result.azimuth[:, _phase_index(result, delta2_deg, "delta2_deg"),
+                         _phase_index(result, delta3_deg, "delta3_deg")]
     mean, sd = _axial_mean_sd(chi, axis=-1)
     with np.errstate(invalid="ignore"):
         mabs = np.rad2deg(np.nanmean(np.abs(chi), axis=-1))
@@ -151,11 +170,13 @@ def fig11_curves(result: SimulationResult, delta1_deg: Sequence[float] = (0, 60,
         (circular mean, on the branch nearest to ``delta3 - 180``) and
         ``residual_deg`` ``(C, P)`` (circular difference from that line).
     """
-    i2 = phase_index(result, delta2_deg)
+    result = _result(result)
+    delta1_deg = as_number_list(delta1_deg, "delta1_deg")
+    i2 = _phase_index(result, delta2_deg, "delta2_deg")
     rule = result.phases - np.pi
     rows, res = [], []
     for d1 in delta1_deg:
-        m = _circular_mean(result.slant[phase_index(result, d1), i2], axis=-1)
+        m = _circular_mean(result.slant[_phase_index(result, d1, "delta1_deg"), i2], axis=-1)
         r = wrap_angle_closed_below(m - rule)
         res.append(np.rad2deg(r))
         rows.append(np.rad2deg(rule + r))
@@ -190,6 +211,7 @@ def correlations(result: SimulationResult) -> dict[str, float]:
           ``delta3`` of the largest circular difference of the mean slant between
           those ``eta`` lags, with ``beta`` out of phase and in phase.
     """
+    result = _result(result)
     out: dict[str, float] = {}
     f8 = fig8_statistics(result)
     out["fig8_mean_abs_elevation_out_of_phase_deg"] = float(

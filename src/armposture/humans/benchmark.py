@@ -45,7 +45,16 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from ..exceptions import ArmPostureError, TrajectoryError
+from .._validation import (
+    as_flag,
+    as_float,
+    as_instances,
+    as_int,
+    as_names,
+    as_path,
+    check_instance,
+)
+from ..exceptions import ArmPostureError, InputError, TrajectoryError
 from ..kinematics import wrap_angle
 from .ue_adl import (
     ArmCentres,
@@ -264,7 +273,12 @@ def process_trial(
     from ..criteria import combine, criterion_one, mouth_target
     from ..swivel import swivel_angle
 
-    name = parse_trial_name(Path(path).name)
+    path = as_path(path, "path")
+    check_instance(calibration, "calibration", SubjectCalibration)
+    check_instance(info, "info", SubjectInfo)
+    stride = as_int(stride, "stride", low=1)
+    criterion_two = as_flag(criterion_two, "criterion_two")
+    name = parse_trial_name(path.name)
     rec = read_trial(path)
     centres: ArmCentres = arm_centres(rec, calibration)
     sl = slice(None, None, stride)
@@ -445,6 +459,8 @@ def leave_one_subject_out(results: Sequence[TrialResult],
     Returns:
         Per held-out subject, the training size and the fitted coefficients.
     """
+    results = as_instances(results, "results", TrialResult)
+    alpha = as_float(alpha, "alpha", low=0.0)
     subjects = sorted({r.trial.subject for r in results})
     info: dict[str, dict[str, object]] = {}
     for s in subjects:
@@ -497,6 +513,8 @@ def trial_metrics(r: TrialResult, estimators: Sequence[str] = ESTIMATORS) -> dic
     from ..exceptions import DegenerateFitError
     from ..reaching.statistics import trajectory_slope
 
+    check_instance(r, "r", TrialResult)
+    estimators = as_names(estimators, "estimators", ESTIMATORS)
     meas = r.swivel["measured"]
     key, label = key_window(r)
     t = r.time
@@ -560,6 +578,7 @@ def consistency(metrics: dict[str, dict], estimators: Sequence[str] = ESTIMATORS
     only: the reaches do not return; None for them), and the SD over the repeats of
     the key posture [deg].
     """
+    metrics, estimators = _check_metrics(metrics, estimators)
     groups: dict[tuple[str, str, str], list[dict]] = defaultdict(list)
     for m in metrics.values():
         groups[(m["subject"], m["task"], m["side"])].append(m)
@@ -580,6 +599,16 @@ def consistency(metrics: dict[str, dict], estimators: Sequence[str] = ESTIMATORS
             row[f"{k}_key_sd_deg"] = _circ_sd_deg(keys)
         rows.append(row)
     return rows
+
+
+def _check_metrics(metrics: Any, estimators: Any) -> tuple[dict[str, dict], tuple[str, ...]]:
+    """The per-trial metrics (trial name -> :func:`trial_metrics` output) and estimators."""
+    check_instance(metrics, "metrics", dict)
+    for key, m in metrics.items():
+        if not isinstance(m, dict) or not {"subject", "task", "side"} <= m.keys():
+            raise InputError(f"metrics[{key!r}] must be the dict of trial_metrics for one "
+                             f"trial, got {type(m).__name__} {m!r:.60}.")
+    return metrics, as_names(estimators, "estimators", ESTIMATORS)
 
 
 def _stats(values: Sequence[float | None]) -> dict[str, float | int | None]:
@@ -605,6 +634,7 @@ def summaries(metrics: dict[str, dict], estimators: Sequence[str] = ESTIMATORS
         ``mouth``: per task the mean RMS of Criterion I with the default and with the
         measured mouth.
     """
+    metrics, estimators = _check_metrics(metrics, estimators)
     by_task: dict[str, dict[str, Any]] = {}
     tasks = sorted({m["task"] for m in metrics.values()})
     for task in [*tasks, "all"]:

@@ -52,7 +52,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .._validation import as_path, as_text
+from .._validation import as_path, as_text, check_instance
 from ..exceptions import DataFileError, InputError, MarkerError, OptionalDependencyError
 from ..mocap.clusters import (
     RESIDUAL_FLAG_M,
@@ -363,6 +363,7 @@ def calibrate_subject(static: Recording, side: str) -> SubjectCalibration:
         MarkerError: a landmark or cluster marker missing from the static trial.
         DegenerateFitError: a cluster with fewer than three markers seen.
     """
+    check_instance(static, "static", Recording)
     if side not in _SIDES.values():
         raise InputError(f"side must be 'right' or 'left', got {side!r}", argument="side")
     p = side[0].upper()
@@ -438,6 +439,8 @@ def arm_centres(
         MarkerError: a cluster has fewer than three usable markers, or the fingertip
             marker is missing.
     """
+    check_instance(recording, "recording", Recording)
+    check_instance(calibration, "calibration", SubjectCalibration)
     p = calibration.side[0].upper()
     poses = {k: fit_cluster(recording, c, threshold=threshold)
              for k, c in calibration.clusters.items()}

@@ -41,7 +41,7 @@ from typing import TypedDict, Unpack
 
 import numpy as np
 
-from .._validation import as_float
+from .._validation import as_float, as_path
 from ..exceptions import ModelError
 from ..io_utils import atomic_write_text
 from .anthropometry import SegmentInertia, segment_inertias
@@ -418,8 +418,8 @@ def write_exo_ul7_urdf(
     Returns:
         ``path`` as a :class:`~pathlib.Path`.
     """
+    path = as_path(path, "path")
     text = exo_ul7_urdf(side, **body)
-    path = Path(path)
     atomic_write_text(path, text)
     return path
 

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 
 __all__ = ["PAPER_BODIES", "SUBJECT_FIELD_KINDS", "SubjectBody", "SubjectLengths",
-           "SubjectMeasurement"]
+           "SubjectMeasurement", "seeded_bodies"]
 
 
 class SubjectLengths:
@@ -60,6 +60,27 @@ class SubjectLengths:
 PAPER_BODIES: tuple[tuple[float, float, str], ...] = (
     (1.80, 80.0, "male"), (1.75, 72.0, "male"), (1.70, 66.0, "male"),
     (1.66, 58.0, "female"), (1.60, 54.0, "female"))
+
+
+def seeded_bodies(seed: int, n: int
+                  ) -> tuple[np.random.Generator, tuple[tuple[float, float, str], ...]]:
+    """The generator and the first ``n`` bodies of a default subject set (checked).
+
+    Args:
+        seed: seed of ``numpy.random.default_rng`` (an integer >= 0).
+        n: number of subjects, 1 to ``len(PAPER_BODIES)``.
+
+    Returns:
+        ``(rng, bodies)``: ``bodies[i] = (height [m], mass [kg], sex)``.
+
+    Raises:
+        InputError: a seed or ``n`` of the wrong type or range.
+    """
+    from .._validation import as_int
+
+    rng = np.random.default_rng(as_int(seed, "seed", low=0))
+    n = as_int(n, "n", low=1, high=len(PAPER_BODIES))
+    return rng, PAPER_BODIES[:n]
 
 
 @dataclass(frozen=True)

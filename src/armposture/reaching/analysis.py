@@ -16,7 +16,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..exceptions import ArmPostureError
+from .._validation import as_flag, as_instances, as_int, check_instance
+from ..exceptions import ArmPostureError, InputError
 from .statistics import (
     consistency_summary,
     mean_target_errors,
@@ -73,6 +74,12 @@ def analyse(trials: Sequence[Trial], swivels: dict[str, list[np.ndarray]], *,
         simulated: label of the data.
         notes: carried into :attr:`Analysis.notes`.
     """
+    trials = as_instances(trials, "trials", Trial)
+    check_instance(swivels, "swivels", dict)
+    if "measured" not in swivels:
+        raise InputError("swivels must hold the 'measured' source (one array per trial), "
+                         f"got the sources {sorted(swivels)}.")
+    simulated = as_flag(simulated, "simulated")
     a = Analysis(list(trials), dict(swivels), simulated, notes=list(notes))
     a.subjects = sorted({t.subject for t in trials}, key=lambda s: (len(s), s))
     measured = swivels["measured"]
@@ -99,6 +106,10 @@ def simulate_protocol(seed: int, *, n_subjects: int = 5, repeats: int = 5,
                       subjects: list[SubjectModel] | None = None) -> tuple[list[SubjectModel],
                                                                            list[Trial]]:
     """Simulate the protocol for ``n_subjects`` default subjects (seeded)."""
+    seed = as_int(seed, "seed", low=0)
+    n_subjects = as_int(n_subjects, "n_subjects", low=1)
+    if subjects is not None:
+        subjects = as_instances(subjects, "subjects", object)  # each checked when simulated
     subjects = subjects or default_subjects(seed, n_subjects)
     trials: list[Trial] = []
     for i, s in enumerate(subjects):

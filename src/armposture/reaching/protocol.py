@@ -47,7 +47,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .._validation import as_int, check_fields
+from .._validation import as_int, check_fields, check_instance
 from ..exceptions import InputError
 
 __all__ = [
@@ -134,9 +134,18 @@ class TrialSpec:
     start: int
     end: int
 
+    def __post_init__(self) -> None:
+        check_fields(self, session="index", repeat="index", start="count", end="count")
+
 
 def workspace_targets(geometry: WorkspaceGeometry | None = None) -> dict[int, Target]:
-    """All targets of the workspace (44 with the default geometry), by number."""
+    """All targets of the workspace (44 with the default geometry), by number.
+
+    Raises:
+        InputError: ``geometry`` is neither None nor a :class:`WorkspaceGeometry`.
+    """
+    if geometry is not None:
+        check_instance(geometry, "geometry", WorkspaceGeometry)
     g = geometry or WorkspaceGeometry()
     c = (g.grid_size + 1) / 2.0
     out: dict[int, Target] = {}

@@ -59,7 +59,12 @@ from .._validation import as_vectors, check_fields, side_sign
 from ..exceptions import InputError
 from ..kinematics.swivel import swivel_angle
 from ..model.anthropometry import check_height
-from ._subject_fields import PAPER_BODIES, SUBJECT_FIELD_KINDS, SubjectBody, SubjectMeasurement
+from ._subject_fields import (
+    SUBJECT_FIELD_KINDS,
+    SubjectBody,
+    SubjectMeasurement,
+    seeded_bodies,
+)
 
 __all__ = [
     "SOECHTING_FLANDERS_1989_DEG",
@@ -272,12 +277,9 @@ def default_independent_subjects(seed: int = 0, n: int = 5) -> list[IndependentS
     :data:`DEFAULT_SUBJECT_SD_DEG` from ``numpy.random.default_rng(seed)`` (our
     choice: the sources give no between-subject spread).
     """
-    rng = np.random.default_rng(seed)
-    if not 1 <= n <= len(PAPER_BODIES):
-        raise InputError(f"n must be 1-{len(PAPER_BODIES)}, got {n}")
+    rng, bodies = seeded_bodies(seed, n)
     out = []
-    for i in range(n):
-        h, m, sex = PAPER_BODIES[i]
+    for i, (h, m, sex) in enumerate(bodies):
         o = [float(v) for v in rng.normal(scale=DEFAULT_SUBJECT_SD_DEG, size=4)]
         out.append(IndependentSubject(f"S{i + 1}", h, m, sex, (o[0], o[1], o[2], o[3])))
     return out

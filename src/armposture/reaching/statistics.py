@@ -37,7 +37,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .._validation import as_array, as_float
+from .._validation import as_array, as_float, check_instance
 from ..exceptions import DegenerateFitError, InputError
 from ..kinematics.angles import wrap_angle
 from .subject import Trial
@@ -175,7 +175,22 @@ def posture_differences(
 
 
 def consistency_summary(differences: dict[str, dict[int, float]]) -> dict[str, dict[str, float]]:
-    """Per subject: median and maximum of the average posture differences [rad]."""
+    """Per subject: median and maximum of the average posture differences [rad].
+
+    Args:
+        differences: subject -> target -> average posture difference [rad], as
+            :func:`posture_differences` returns.
+
+    Raises:
+        InputError: not such a mapping, or a subject without targets.
+    """
+    check_instance(differences, "differences", dict)
+    for subject, d in differences.items():
+        if not isinstance(d, dict) or not d:
+            raise InputError(f"differences[{subject!r}] must map targets to posture "
+                             f"differences [rad], got {type(d).__name__} {d!r:.60}.")
+        for target, v in d.items():
+            as_float(v, f"differences[{subject!r}][{target!r}]", finite=False, unit="rad")
     return {
         s: {"median": float(np.median(list(d.values()))), "max": float(np.max(list(d.values())))}
         for s, d in differences.items()
@@ -189,6 +204,8 @@ def systematic_errors(
     window: float = POSTURE_WINDOW_S,
 ) -> dict[tuple[str, int], dict[str, float]]:
     """Per (subject, target): mean est - mean measured, start and end postures [rad]."""
+    _check(trials, measured, "measured")
+    _check(trials, estimated, "estimated")
     m = target_postures(trials, measured, window)
     e = target_postures(trials, estimated, window)
     return {

@@ -44,10 +44,15 @@ from typing import Protocol
 
 import numpy as np
 
-from .._validation import as_int, check_fields
+from .._validation import as_generator, as_int, as_vectors, check_fields, check_instance
 from ..exceptions import InputError
 from ..trajectories import minimum_jerk
-from ._subject_fields import PAPER_BODIES, SUBJECT_FIELD_KINDS, SubjectBody, SubjectMeasurement
+from ._subject_fields import (
+    SUBJECT_FIELD_KINDS,
+    SubjectBody,
+    SubjectMeasurement,
+    seeded_bodies,
+)
 from ._subject_fields import SubjectLengths as SubjectLengths  # still importable from here
 from .protocol import PROTOCOL_TARGETS, TrialSpec, WorkspaceGeometry, protocol_targets, sessions
 
@@ -179,13 +184,9 @@ def default_subjects(seed: int = 0, n: int = 5) -> list[SubjectModel]:
     ``numpy.random.default_rng(seed)``: lowering d0 in 12-28 deg, dx and dz in
     +-25 deg/m, hysteresis 0.05-0.3, transport bump +-20 deg/m.
     """
-    rng = np.random.default_rng(as_int(seed, "seed", low=0))
-    n = as_int(n, "n")
-    if not 1 <= n <= len(PAPER_BODIES):
-        raise InputError(f"n must be 1-{len(PAPER_BODIES)}, got {n}")
+    rng, bodies = seeded_bodies(seed, n)
     out = []
-    for i in range(n):
-        h, m, sex = PAPER_BODIES[i]
+    for i, (h, m, sex) in enumerate(bodies):
         out.append(
             SubjectModel(
                 name=f"S{i + 1}",
@@ -263,6 +264,21 @@ def _preferred(subject: SubjectModel, fingertip: np.ndarray, mouth: np.ndarray) 
     return phi_k + d0 + dx * fingertip[..., 0] + dz * fingertip[..., 2]
 
 
+def _check_trial_arguments(subject: object, spec: object = None, rng: object = None,
+                           geometry: object = None) -> None:
+    """The subject (and, for one trial, its spec, generator and geometry) at the boundary."""
+    if not isinstance(subject, SubjectModel) and not all(
+            hasattr(subject, k) for k in ("reach_swivel", "mouth", "l1", "l2", "rate")):
+        raise InputError(f"subject must be a SubjectModel or a PostureSubject, got "
+                         f"{type(subject).__name__} {subject!r:.60}")
+    if spec is None and rng is None:
+        return
+    check_instance(spec, "spec", TrialSpec)
+    as_generator(rng, "rng")
+    if geometry is not None:
+        check_instance(geometry, "geometry", WorkspaceGeometry)
+
+
 def simulate_trial(
     subject: SubjectModel | PostureSubject,
     spec: TrialSpec,
@@ -283,6 +299,11 @@ def simulate_trial(
     Returns:
         The trial, labelled simulated.
     """
+    _check_trial_arguments(subject, spec, rng, geometry)
+    if mouth is not None:
+        mouth = as_vectors(mouth, "mouth")
+        if mouth.shape != (3,):
+            raise InputError(f"mouth must have shape (3,) [m], got shape {mouth.shape}.")
     if not isinstance(subject, SubjectModel):
         return _simulate_posture_trial(subject, spec, rng, geometry)
     geometry = geometry or WorkspaceGeometry(fingertip_offset=subject.hand)
@@ -355,10 +376,7 @@ def simulate_subject(
     Returns:
         The trials, session by session.
     """
-    if not isinstance(subject, SubjectModel) and not all(
-            hasattr(subject, k) for k in ("reach_swivel", "mouth", "l1", "l2", "rate")):
-        raise InputError(f"subject must be a SubjectModel or a PostureSubject, got "
-                         f"{type(subject).__name__} {subject!r:.60}")
+    _check_trial_arguments(subject)
     rng = np.random.default_rng(as_int(seed, "seed", low=0))
     mouth = subject.mouth()
     return [

@@ -43,7 +43,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from .._validation import as_array, as_float, check_fields
+from .._validation import as_array, as_flag, as_float, check_fields
 from ..exceptions import InputError, TrajectoryError
 from .inmotion3 import PAPER_PS_AXIS, PSAxisParameters
 
@@ -83,8 +83,9 @@ class Condition:
     force_gain: float | None = None
 
     def __post_init__(self) -> None:
-        if self.force_gain is not None and not self.force_gain > 0:
-            raise InputError(f"force_gain K_P must be positive, got {self.force_gain}.")
+        check_fields(self, name="text", force_gain="positive or None")
+        object.__setattr__(self, "gravity_compensation",
+                           as_flag(self.gravity_compensation, "Condition.gravity_compensation"))
 
 
 MO = Condition("MO", gravity_compensation=False)

@@ -43,8 +43,15 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .._validation import as_array, as_float, as_generator, as_int, check_instance
-from ..exceptions import DegenerateFitError, ShapeError
+from .._validation import (
+    as_array,
+    as_float,
+    as_generator,
+    as_instances,
+    as_int,
+    check_instance,
+)
+from ..exceptions import DegenerateFitError, InputError, ShapeError
 from .force_control import GC, Condition, HumanImpedance, UnmodelledFriction, simulate_ps_axis
 from .inmotion3 import (
     PAPER_PS_AXIS,
@@ -288,6 +295,15 @@ def simulate_backdriven_test(
     Returns:
         The :class:`~armposture.wrist.force_control.PSSimulation`.
     """
+    as_generator(rng, "rng")
+    check_instance(condition, "condition", Condition)
+    check_instance(estimates, "estimates", PSAxisParameters)
+    duration, rate, delay_steps, sensor_noise, encoder_noise = _check_loop(
+        robot, duration, rate, delay_steps, sensor_noise, encoder_noise, friction)
+    if human is not None:
+        check_instance(human, "human", HumanImpedance)
+    if sensor_bias is not None:
+        sensor_bias = as_float(sensor_bias, "sensor_bias", unit="N m")
     bias = rng.normal(0.0, 0.05) if sensor_bias is None else sensor_bias
     return simulate_ps_axis(
         backdriving_plan(rng, duration, rate),
@@ -302,6 +318,33 @@ def simulate_backdriven_test(
         encoder_noise=encoder_noise,
         rng=rng,
         friction=friction,
+    )
+
+
+def _check_loop(
+    robot: PSAxisParameters,
+    duration: float,
+    rate: float,
+    delay_steps: int,
+    sensor_noise: float,
+    encoder_noise: float,
+    friction: UnmodelledFriction | None,
+) -> tuple[float, float, int, float, float]:
+    """The checks of the simulated loop shared by the back-driven test and the identification.
+
+    Returns:
+        ``(duration [s], rate [Hz], delay_steps, sensor_noise [N m], encoder_noise [rad])``
+        as clean numbers.
+    """
+    check_instance(robot, "robot", PSAxisParameters)
+    if friction is not None:
+        check_instance(friction, "friction", UnmodelledFriction)
+    return (
+        as_float(duration, "duration", low=0.0, low_open=True, unit="s"),
+        as_float(rate, "rate", low=0.0, low_open=True, unit="Hz"),
+        as_int(delay_steps, "delay_steps", low=0),
+        as_float(sensor_noise, "sensor_noise", low=0.0, unit="N m"),
+        as_float(encoder_noise, "encoder_noise", low=0.0, unit="rad"),
     )
 
 
@@ -392,6 +435,20 @@ def identify_ps_axis(
     Returns:
         A :class:`PSIdentification`.
     """
+    as_generator(rng, "rng")
+    duration, rate, delay_steps, sensor_noise, encoder_noise = _check_loop(
+        robot, duration, rate, delay_steps, sensor_noise, encoder_noise, friction)
+    n_trials = as_int(n_trials, "n_trials", low=1)
+    cutoff = as_float(cutoff, "cutoff", low=0.0, low_open=True, unit="Hz")
+    torque_scatter = as_float(torque_scatter, "torque_scatter", low=0.0, unit="N m")
+    if assumed_delay_steps is not None:
+        assumed_delay_steps = as_int(assumed_delay_steps, "assumed_delay_steps", low=0)
+    kept = len(np.arange(0.0, duration, 1.0 / rate)) - 2 * int(rate)
+    if kept < 4:
+        raise InputError(
+            f"duration must be longer than 2 s plus a few samples (the fit drops 1 s of "
+            f"filter transient at each end), got {duration:g} s at {rate:g} Hz."
+        )
     gfits = tuple(fit_gravity(*simulate_static_test(rng, robot=robot,
                                                     torque_scatter=torque_scatter,
                                                     encoder_noise=encoder_noise))
@@ -468,6 +525,7 @@ def recover_parameters(
     Returns:
         A :class:`ParameterRecovery`.
     """
+    check_instance(truth, "truth", PSAxisParameters)
     ident = identify_ps_axis(rng, robot=truth, **kwargs)
     rec = PSAxisParameters(inertia=ident.inertia, damping=ident.damping,
                            gravity=ident.gravity, offset=ident.offset)
@@ -510,7 +568,12 @@ def recovery_robustness(
         (``<name>_error_pct``, ``<name>_max_abs_error_pct``), plus
         ``damping_raw_error_pct`` (before the latency correction).
     """
-    cases = ROBUSTNESS_CASES if cases is None else cases
+    seeds = [as_int(v, f"seeds[{i}]", low=0)
+             for i, v in enumerate(as_instances(seeds, "seeds", object, empty=False))]
+    cases = ROBUSTNESS_CASES if cases is None else check_instance(cases, "cases", dict)
+    n_trials = as_int(n_trials, "n_trials", low=1)
+    duration = as_float(duration, "duration", low=0.0, low_open=True, unit="s")
+    check_instance(truth, "truth", PSAxisParameters)
     rows = []
     for label, kw in cases.items():
         errs: dict[str, list[float]] = {}

@@ -400,7 +400,7 @@ def rotvec_from_scipy_rotvec(scipy_rotvec) -> np.ndarray:
     Returns:
         Rotation vectors ``tan(theta/2) * axis``, shape ``(..., 3)``.
     """
-    v = as_array(scipy_rotvec, "scipy_rotvec")
+    v = as_vectors(scipy_rotvec, "scipy_rotvec")
     theta = np.linalg.norm(v, axis=-1, keepdims=True)
     if np.any(theta >= np.pi):
         raise SingularConfigurationError("scipy_rotvec of norm >= pi has no finite tan(theta/2).")

@@ -31,10 +31,20 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass, replace
+from typing import Any
 
 import numpy as np
 
-from .._validation import as_array, as_float, as_int
+from .._validation import (
+    as_array,
+    as_float,
+    as_generator,
+    as_instances,
+    as_int,
+    as_names,
+    as_number_list,
+    check_instance,
+)
 from ..exceptions import InputError
 from .clock_game import (
     PAPER_LIKE_SUBJECTS,
@@ -155,6 +165,11 @@ def clock_task_joints(
     Returns:
         Shape ``(n, 3)``, starting from rest at 0 (a 0.5 s minimum-jerk ramp).
     """
+    check_instance(subject, "subject", SimulatedSubject)
+    check_instance(condition, "condition", Condition)
+    as_generator(rng, "rng")
+    check_instance(robot, "robot", PSAxisParameters)
+    check_instance(estimates, "estimates", PSAxisParameters)
     game = ClockGame(rate=rate, n_targets=n_targets)
     k_r = robot_torsional_stiffness(perceived_dynamics(condition, robot, estimates), game)
     out = simulate_trials(subject, rng, robot_stiffness=k_r, n_trials=1, game=game)
@@ -164,22 +179,21 @@ def clock_task_joints(
 
 
 def clock_task_plan(
-    subject: SimulatedSubject,
-    condition: Condition,
-    rng: np.random.Generator,
-    *,
-    robot: PSAxisParameters = PAPER_PS_AXIS,
-    estimates: PSAxisParameters = PAPER_PS_AXIS,
-    rate: float = 200.0,
-    n_targets: int = 8,
+    subject: SimulatedSubject, condition: Condition, rng: np.random.Generator, **options: Any
 ) -> np.ndarray:
     """PS trajectory of one clock-game trial (the first column of :func:`clock_task_joints`).
+
+    Args:
+        subject: simulated subject.
+        condition: MO, GC or FC.
+        rng: random generator.
+        **options: the keywords of :func:`clock_task_joints` (``robot``,
+            ``estimates``, ``rate``, ``n_targets``).
 
     Returns:
         ``q_PS(t)`` [rad], shape ``(n,)``.
     """
-    return clock_task_joints(subject, condition, rng, robot=robot, estimates=estimates,
-                             rate=rate, n_targets=n_targets)[:, 0]
+    return clock_task_joints(subject, condition, rng, **options)[:, 0]
 
 
 def torque_statistics(tau) -> tuple[np.ndarray, np.ndarray]:
@@ -207,19 +221,45 @@ class TorqueRow:
     mean_3dof: tuple[float, float]
 
 
+@dataclass(frozen=True)
+class _TableSettings:
+    """The settings of :func:`torque_table_loads` (and so of :func:`torque_table`), checked.
+
+    Attributes: the keywords of :func:`torque_table_loads` (their defaults here).
+    """
+
+    subjects: tuple[SimulatedSubject, ...] = PAPER_LIKE_SUBJECTS
+    conditions: tuple[Condition, ...] = TABLE_I_CONDITIONS
+    robot: PSAxisParameters = PAPER_PS_AXIS
+    estimates: PSAxisParameters = PAPER_PS_AXIS
+    rate: float = 200.0
+    sensor_noise: float = 0.005
+    n_pairs: int = 3
+    n_targets: int = 8
+    human: HumanImpedance | None = None
+
+    def __post_init__(self) -> None:
+        put = object.__setattr__
+        put(self, "subjects",
+            tuple(as_instances(self.subjects, "subjects", SimulatedSubject, empty=False)))
+        put(self, "conditions",
+            tuple(as_instances(self.conditions, "conditions", Condition, empty=False)))
+        check_instance(self.robot, "robot", PSAxisParameters)
+        check_instance(self.estimates, "estimates", PSAxisParameters)
+        if self.human is not None:
+            check_instance(self.human, "human", HumanImpedance)
+        put(self, "rate", as_float(self.rate, "rate", low=0.0, low_open=True, unit="Hz"))
+        put(self, "sensor_noise", as_float(self.sensor_noise, "sensor_noise", low=0.0,
+                                           unit="N m"))
+        put(self, "n_pairs", as_int(self.n_pairs, "n_pairs", low=1))
+        put(self, "n_targets", as_int(self.n_targets, "n_targets", low=1))
+
+
 def torque_table(
     rng: np.random.Generator,
     *,
-    subjects: tuple[SimulatedSubject, ...] = PAPER_LIKE_SUBJECTS,
-    conditions: tuple[Condition, ...] = TABLE_I_CONDITIONS,
-    robot: PSAxisParameters = PAPER_PS_AXIS,
-    estimates: PSAxisParameters = PAPER_PS_AXIS,
-    rate: float = 200.0,
-    sensor_noise: float = 0.005,
-    n_pairs: int = 3,
-    n_targets: int = 8,
-    human: HumanImpedance | None = None,
     distal: DistalLoad | None = PAPER_DISTAL_LOAD,
+    **options: Any,
 ) -> list[TorqueRow]:
     """Simulate both tasks for every subject and condition; Table I rows.
 
@@ -228,40 +268,27 @@ def torque_table(
 
     Args:
         rng: random generator.
-        subjects: simulated subjects (3 in the paper).
-        conditions: rows (MO, GC, FC1-FC4).
-        robot: true PS dynamics.
-        estimates: controller's estimates.
-        rate: control rate [Hz].
-        sensor_noise: load-cell noise SD [N m].
-        n_pairs: left-right pairs of the PS task.
-        n_targets: targets of the clock game (8; fewer for quick runs).
-        human: the user's impedance.
         distal: the AA/FE parts whose coupling loads the PS axis in the 3-DOF task
             (None: no coupling).
+        **options: the keywords of :func:`torque_table_loads`: ``subjects`` (3
+            simulated subjects in the paper), ``conditions`` (rows MO, GC, FC1-FC4),
+            ``robot`` (true PS dynamics), ``estimates`` (controller's estimates),
+            ``rate`` (control rate [Hz], 200), ``sensor_noise`` (load-cell noise SD
+            [N m], 0.005), ``n_pairs`` (left-right pairs of the PS task, 3),
+            ``n_targets`` (targets of the clock game, 8; fewer for quick runs),
+            ``human`` (the user's impedance, None).
 
     Returns:
         One :class:`TorqueRow` per condition.
+
+    Raises:
+        InputError: a setting of the wrong type or range (the message names it).
     """
-    return torque_table_loads(
-        rng, (distal,), subjects=subjects, conditions=conditions, robot=robot,
-        estimates=estimates, rate=rate, sensor_noise=sensor_noise, n_pairs=n_pairs,
-        n_targets=n_targets, human=human)[0]
+    return torque_table_loads(rng, (distal,), **options)[0]
 
 
 def torque_table_loads(
-    rng: np.random.Generator,
-    loads: Sequence[DistalLoad | None],
-    *,
-    subjects: tuple[SimulatedSubject, ...] = PAPER_LIKE_SUBJECTS,
-    conditions: tuple[Condition, ...] = TABLE_I_CONDITIONS,
-    robot: PSAxisParameters = PAPER_PS_AXIS,
-    estimates: PSAxisParameters = PAPER_PS_AXIS,
-    rate: float = 200.0,
-    sensor_noise: float = 0.005,
-    n_pairs: int = 3,
-    n_targets: int = 8,
-    human: HumanImpedance | None = None,
+    rng: np.random.Generator, loads: Sequence[DistalLoad | None], **options: Any
 ) -> list[list[TorqueRow]]:
     """:func:`torque_table` for several AA/FE couplings at once, on the same draws.
 
@@ -274,26 +301,30 @@ def torque_table_loads(
     Args:
         rng: random generator.
         loads: the couplings (None: no coupling).
-        subjects: simulated subjects (as :func:`torque_table`).
-        conditions: rows.
-        robot: true PS dynamics.
-        estimates: controller's estimates.
-        rate: control rate [Hz].
-        sensor_noise: load-cell noise SD [N m] (one draw per subject, shared by the loads).
-        n_pairs: left-right pairs of the PS task.
-        n_targets: targets of the clock game.
-        human: the user's impedance.
+        **options: keyword-only settings, each with its default:
+            ``subjects`` (simulated subjects, :data:`PAPER_LIKE_SUBJECTS`),
+            ``conditions`` (rows, :data:`TABLE_I_CONDITIONS`), ``robot`` (true PS
+            dynamics, :data:`PAPER_PS_AXIS`), ``estimates`` (controller's estimates,
+            :data:`PAPER_PS_AXIS`), ``rate`` (control rate [Hz], 200),
+            ``sensor_noise`` (load-cell noise SD [N m], 0.005, one draw per subject
+            shared by the loads), ``n_pairs`` (left-right pairs of the PS task, 3),
+            ``n_targets`` (targets of the clock game, 8), ``human`` (the user's
+            impedance, None).
 
     Returns:
         ``rows[i]``: the Table I rows (one :class:`TorqueRow` per condition) with
         ``loads[i]``.
 
     Raises:
-        InputError: if ``loads`` is empty.
+        InputError: ``loads`` empty, or a setting of the wrong type or range.
+        TypeError: an unknown keyword.
     """
-    loads = list(loads)
-    if not loads:
-        raise InputError("loads must hold at least one DistalLoad (or None for no coupling).")
+    as_generator(rng, "rng")
+    loads = as_instances(loads, "loads", (DistalLoad, type(None)), empty=False)
+    o = _TableSettings(**options)
+    subjects, conditions, rate, sensor_noise = o.subjects, o.conditions, o.rate, o.sensor_noise
+    robot, estimates, human = o.robot, o.estimates, o.human
+    n_pairs, n_targets = o.n_pairs, o.n_targets
     ns, nl = len(subjects), len(loads)
     scale = rng.uniform(0.9, 1.1, (ns, 2))
     plan_list = [
@@ -526,18 +557,15 @@ def coupling_sensitivity(
     Raises:
         InputError: no seeds, a negative scale, a non-positive lever or an unknown hold.
     """
-    seeds = tuple(int(s) for s in seeds)
-    scales = tuple(float(s) for s in scales)
-    levers = tuple(float(x) for x in levers)
-    holds = tuple(holds)
-    if not seeds:
-        raise InputError("seeds must hold at least one seed.")
-    if not scales or min(scales) < 0:
-        raise InputError(f"scales must be fractions >= 0 of the PS terms, got {scales}.")
-    if not levers or min(levers) <= 0:
+    seeds = tuple(as_int(v, f"seeds[{i}]", low=0)
+                  for i, v in enumerate(as_instances(seeds, "seeds", object, empty=False)))
+    scales = as_number_list(scales, "scales", low=0.0)
+    levers = as_number_list(levers, "levers", unit="m")
+    if min(levers) <= 0:
         raise InputError(f"levers must be distances > 0 [m], got {levers}.")
-    if not holds or set(holds) - {"moment", "mass"}:
-        raise InputError(f"holds must be 'moment' and/or 'mass', got {holds}.")
+    holds = as_names(holds, "holds", ("moment", "mass"), empty=False)
+    conditions = tuple(as_instances(conditions, "conditions", Condition, empty=False))
+    check_instance(robot, "robot", PSAxisParameters)
     loads = [DistalLoad(s * robot.gravity * (1.0 if h == "moment" else lv / REFERENCE_LEVER),
                         s * robot.inertia, lv)
              for h in holds for s in scales for lv in levers]
