@@ -257,3 +257,41 @@ def test_missing_meshcat_names_the_install_command():
     assert r.returncode == 0, r.stderr
     assert r.stdout.startswith("OK") and "pip install" in r.stdout
     assert issubclass(OptionalDependencyError, ImportError)
+
+
+def test_labels_stand_in_a_column_facing_the_camera_each_with_a_line_to_its_elbow():
+    """Readable labels: one row per posture, no two on the same spot of the screen."""
+    import armposture
+
+    arm = armposture.load_exo_ul7("right")
+    wrist = arm.shoulder + np.array([0.15, 0.4, -0.2])
+    viewer = ArmViewer(arm, serve=False)
+    names = ["measured", "criterion_1", "criterion_2", "combined"]
+    for k, name in enumerate(names):  # elbows 10 deg apart: the old labels sat on each other
+        viewer.add_posture(name, arm.inverse(wrist, math.radians(-60.0 + 10.0 * k),
+                                             limits="ignore"))
+    position, target = viewer.camera_for_postures()
+    forward = (target - position) / np.linalg.norm(target - position)
+    tree = viewer.recorder.tree
+    screen = []
+    for name in names:
+        label = _world(tree, f"meshcat/armposture/postures/{name}/label")
+        # the text plane's normal (local z) points back at the camera
+        normal = label[:3, 2] / np.linalg.norm(label[:3, 2])
+        assert np.dot(normal, -forward) > 0.99, name
+        p = label[:3, 3] - position
+        screen.append(p - np.dot(p, forward) * forward)  # on the image plane
+        # the leader line runs from beside the label to the posture's elbow
+        leader = _world(tree, f"meshcat/armposture/postures/{name}/leader")
+        elbow = arm.joint_centres(viewer.postures[name])[1]
+        np.testing.assert_allclose(leader[:3, 3] + leader[:3, 0], elbow, atol=1e-9)
+        assert np.linalg.norm(leader[:3, 3] - label[:3, 3]) < 0.2
+    gaps = [np.linalg.norm(a - b) for i, a in enumerate(screen) for b in screen[i + 1:]]
+    assert min(gaps) > 0.08  # apart by more than a line of text [m at the target's depth]
+    # each still posture says its swivel angle; the axes say their length
+    value = umsgpack.unpackb(_node(tree, "meshcat/armposture/postures/criterion_1/label_value")
+                             .object)
+    texts = re.findall(r'"text": "([^"]+)"', str(value).replace("'", '"'))
+    assert texts == ["φ = -50°"], texts
+    units = str(umsgpack.unpackb(_node(tree, "meshcat/armposture/axes/units").object))
+    assert "10 cm" in units

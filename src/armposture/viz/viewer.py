@@ -13,11 +13,14 @@ Scene layout (meshcat paths, under ``/meshcat/armposture``)::
     postures/<name>/joints/<joint>/sphere     the joint
     postures/<name>/joints/<joint>/link_<k>   cylinder to the next joint or frame
     postures/<name>/joints/<joint>/frame_<f>  a named frame (its placement in the joint)
-    postures/<name>/label                     text label near the hand
+    postures/<name>/label                     text label, in a column beside the arms
+    postures/<name>/label_value               its swivel angle (still postures)
+    postures/<name>/leader                    line from the label to the posture's elbow
     annotations/<name>/elbow_circle           circle of the possible elbow positions
     annotations/<name>/swivel                 the swivel angle: sector from phi = 0
     annotations/<name>/manipulability         ellipsoid of the wrist's position Jacobian
     targets/<target>                          a point target (the mouth, say)
+    axes                                      base-frame directions, 10 cm each, labelled
 
 All positions are in the arm's base frame (for the EXO-UL7: origin at the shoulder
 centre, x right, y forward, z up) in metres; meshcat draws z up.
@@ -55,8 +58,17 @@ _ROOT = "armposture"
 
 #: Length of the drawn base-frame axes [m] (their labels say so).
 AXIS_LENGTH = 0.1
-#: Labels at the ends of the base-frame axes (x, y, z).
-AXIS_LABELS = ("x right (10 cm)", "y forward", "z up")
+#: Labels at the ends of the base-frame axes (x, y, z), and under them.
+AXIS_LABELS = ("x right", "y forward", "z up")
+AXIS_UNITS_LABEL = "axes: 10 cm"
+#: What the scene's axes are (added to the caption of the offline page).
+AXES_NOTE = ("Axes: the base-frame directions, 10 cm each, drawn beside the arms; the "
+             "origin is the shoulder centre.")
+#: Side of the square plane a label's text is drawn on [m] (meshcat draws the text on a
+#: 256-px canvas, shrinking the font until it fits).
+LABEL_SIZE = 0.18
+#: Vertical field of view of meshcat's default camera [deg].
+CAMERA_FOV_DEG = 75.0
 
 #: Default camera position in the base frame [m]: in front of the subject (+y),
 #: to the right (+x) and a little above the shoulder, looking at the upper arm.
@@ -206,15 +218,18 @@ class ArmViewer:
     def _draw_base(self) -> None:
         import meshcat.geometry as g
 
-        self._root["base_frame"].set_object(g.triad(AXIS_LENGTH))
+        axes = self._root["axes"]
+        axes["triad"].set_object(g.triad(AXIS_LENGTH))
         # the axes say which way they point and how long they are (units on the axes)
         for k, text in enumerate(AXIS_LABELS):
-            end = np.zeros(3)
-            end[k] = AXIS_LENGTH + 0.03
-            node = self._root["base_frame_labels"][f"axis_{'xyz'[k]}"]
-            node.set_object(g.Mesh(_PlaneGeometry(0.2, 0.2), _text_material(text)))
-            node.set_transform(_homogeneous(_FACING_FRONT, end))
+            axes[f"label_{'xyz'[k]}"].set_object(
+                g.Mesh(_PlaneGeometry(0.6 * LABEL_SIZE, 0.6 * LABEL_SIZE), _text_material(text)))
+        axes["units"].set_object(g.Mesh(_PlaneGeometry(0.6 * LABEL_SIZE, 0.6 * LABEL_SIZE),
+                                        _text_material(AXIS_UNITS_LABEL)))
         self._camera_chosen = False
+        self._camera = (np.asarray(DEFAULT_CAMERA, float), np.array([0.0, 0.0, -0.2]))
+        self._moving: set[str] = set()
+        self._motion_points = np.zeros((0, 3))  # frames of the animations (camera, layout)
         self._vis["/Grid"].set_property("visible", False)
         self._vis["/Axes"].set_property("visible", False)  # meshcat's unlabelled 0.5 m axes
         self._vis["/Background"].set_property("top_color", [1.0, 1.0, 1.0])
@@ -336,39 +351,127 @@ class ArmViewer:
             self._draw_arm_geometry(node, st)
         for j, placement in enumerate(self._placements(q)[1:], start=1):
             node["joints"][self.model.names[j]].set_transform(placement)
-        label = node["label"]
         if first:
-            label.set_object(
-                g.Mesh(_PlaneGeometry(0.16, 0.16), _text_material(st.label))
-            )
-        # The label plane stands in the x-z plane (facing the viewer in front, -y).
-        label.set_transform(_homogeneous(_FACING_FRONT, self._label_position(name, q)))
+            node["label"].set_object(g.Mesh(_PlaneGeometry(LABEL_SIZE, LABEL_SIZE),
+                                            _text_material(st.label)))
+            node["leader"].set_object(g.Line(
+                g.PointsGeometry(np.array([[0.0, 1.0], [0.0, 0.0], [0.0, 0.0]], np.float32)),
+                g.LineBasicMaterial(color=st.colour, linewidth=2)))
+        value = self._value_text(name, q)
+        if value:
+            node["label_value"].set_object(g.Mesh(
+                _PlaneGeometry(0.8 * LABEL_SIZE, 0.8 * LABEL_SIZE), _text_material(value)))
+        else:
+            node["label_value"].delete()
         if elbow_circle:
             self.show_elbow_circle(name)
         if swivel:
             self.show_swivel(name)
         if manipulability:
             self.show_manipulability(name)
+        self._layout()
+
+    def _value_text(self, name: str, q: np.ndarray) -> str:
+        """The swivel angle shown under a still posture's label (``"φ = -65°"``), or ``""``."""
+        if name in self._moving or len(self._frames) < 3 or "deg" in self.style(name).label:
+            return ""  # an animation (its angle changes), or the label says it already
+        degrees = round(math.degrees(self._circle_geometry(q)[5]))
+        return f"φ = {degrees:+d}°" if degrees else "φ = 0°"
+
+    def _anchor(self, q: np.ndarray) -> np.ndarray:
+        """The point of a posture its label's leader line ends at: the elbow [m]."""
+        if len(self._frames) >= 3:
+            return self._sew(q)[1]
+        return self._tip_position(q)
+
+    def _scene_radius(self) -> float:
+        """Radius of the drawn scene about the camera's target [m] (at least 0.15)."""
+        _, target = self._camera
+        return max(float(np.max(np.linalg.norm(self._scene_points() - target, axis=1))), 0.15)
+
+    def _label_anchor(self, name: str, radius: float) -> np.ndarray:
+        """Centre of posture ``name``'s label in the column right of the scene [m]."""
+        names = list(self._postures)
+        right, up, _ = self._view_axes()
+        _, target = self._camera
+        row = 0.5 * (len(names) - 1) - names.index(name)
+        return target + (0.85 * radius + 0.55 * LABEL_SIZE) * right + row * 0.55 * LABEL_SIZE * up
+
+    def _leader(self, name: str, q: np.ndarray, radius: float | None = None) -> np.ndarray:
+        """The transform of the line from posture ``name``'s label to its elbow at ``q``."""
+        right, _, _ = self._view_axes()
+        anchor = self._label_anchor(name, self._scene_radius() if radius is None else radius)
+        return _segment(anchor - 0.5 * LABEL_SIZE * right, self._anchor(q))
+
+    def _view_axes(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Unit vectors of the camera: ``(right, up, forward)`` in the base frame."""
+        position, target = self._camera
+        forward = target - position
+        forward = forward / max(float(np.linalg.norm(forward)), 1e-9)
+        right = np.cross(forward, [0.0, 0.0, 1.0])
+        if np.linalg.norm(right) < 1e-6:  # looking straight down or up
+            right = np.array([1.0, 0.0, 0.0])
+        right = right / np.linalg.norm(right)
+        return right, np.cross(right, forward), forward
+
+    def _scene_points(self) -> np.ndarray:
+        """Every drawn frame position and target, shape ``(n, 3)`` [m]."""
+        points = [p for q in self._postures.values() for p in self._frame_points(q)]
+        points += [p for p, _ in self._targets.values()]
+        return np.vstack([np.asarray(points, float).reshape(-1, 3), self._motion_points])
+
+    def _frame_points(self, q: np.ndarray) -> list[np.ndarray]:
+        if self._frames:
+            return list(self.frame_positions(q).values())
+        return [placement[:3, 3] for placement in self._placements(q)]
+
+    def _layout(self) -> None:
+        """Choose the camera (unless set), then place the labels and the axes for it.
+
+        The labels stand in one column to the right of the arms, as seen from the
+        camera, one row per posture in the order they were added (the legend's order),
+        each facing the camera, drawn over the arms, with a line in the posture's colour
+        to its elbow; so no label hides another or is hidden. The axes stand at the
+        lower left.
+        """
         if not self._camera_chosen:
             self._auto_camera()
-
-    def _label_position(self, name: str, q: np.ndarray) -> np.ndarray:
-        """Where a posture's label sits [m].
-
-        Next to the elbow, pushed out from the shoulder-wrist axis (the elbows of the
-        postures differ, their wrists often coincide); below the last joint for models
-        without shoulder, elbow and wrist frames. Staggered downwards by posture.
-        """
-        index = list(self._postures).index(name) if name in self._postures else 0
-        if len(self._frames) >= 3:
-            s, e, w = self._sew(q)
-            n = (w - s) / max(np.linalg.norm(w - s), 1e-9)
-            radial = (e - s) - np.dot(e - s, n) * n
-            norm = np.linalg.norm(radial)
-            out = radial / norm if norm > 1e-6 else np.array([0.0, 0.0, -1.0])
-            side = 0.05 if index % 2 else -0.05  # alternate left and right of the elbow
-            return e + 0.08 * out + np.array([side * (index > 0), 0.0, -0.045 * index])
-        return self._tip_position(q) + np.array([0.0, 0.0, -0.06 - 0.045 * index])
+        if not self._postures:
+            return
+        right, up, forward = self._view_axes()
+        facing = np.column_stack([right, up, -forward])
+        _, target = self._camera
+        radius = self._scene_radius()
+        for name, q in self._postures.items():
+            node = self._root["postures"][name]
+            anchor = self._label_anchor(name, radius)
+            node["label"].set_transform(_homogeneous(facing, anchor))
+            node["label_value"].set_transform(
+                _homogeneous(facing, anchor - 0.2 * LABEL_SIZE * up))
+            node["leader"].set_transform(self._leader(name, q, radius))
+        for name in self._targets:
+            self._root["targets"][name]["label"].set_transform(
+                _homogeneous(facing, 0.25 * LABEL_SIZE * up))
+        corner = target - 0.9 * radius * right - 0.45 * radius * up
+        axes = self._root["axes"]
+        axes.set_transform(_homogeneous(np.eye(3), corner))
+        placed = []
+        for k in range(3):
+            end = np.zeros(3)
+            end[k] = AXIS_LENGTH
+            # beyond the axis' end along its direction on the screen, at least a label's
+            # half-width from the origin (an axis toward the camera is short on screen)
+            on_screen = end - np.dot(end, forward) * forward
+            norm = float(np.linalg.norm(on_screen))
+            out = on_screen / norm if norm > 1e-6 else up
+            at = (norm + 0.3 * LABEL_SIZE) * out
+            placed.append(at)
+            axes[f"label_{'xyz'[k]}"].set_transform(_homogeneous(facing, end - on_screen + at))
+        # the units beside the origin where no axis label is (farthest on the screen)
+        candidates = [0.35 * LABEL_SIZE * c for c in (
+            -up, right, -right, (right - up) / math.sqrt(2), (-right - up) / math.sqrt(2))]
+        free = max(candidates, key=lambda c: min(float(np.linalg.norm(c - a)) for a in placed))
+        axes["units"].set_transform(_homogeneous(facing, free))
 
     def _tip_position(self, q: np.ndarray) -> np.ndarray:
         if self._frames:
@@ -555,8 +658,8 @@ class ArmViewer:
         node["sphere"].set_object(g.Sphere(radius), g.MeshPhongMaterial(color=0xD62728))
         node["label"].set_object(g.Mesh(_PlaneGeometry(0.16, 0.16),
                                         _text_material(name)))
-        node["label"].set_transform(_homogeneous(_FACING_FRONT, np.array([0.0, 0.0, 0.06])))
         node.set_transform(_homogeneous(np.eye(3), p))
+        self._layout()
 
     # ------------------------------------------------------------------ animation
     def animate(
@@ -596,6 +699,13 @@ class ArmViewer:
             raise ShapeError("trajectories must be (frames, nq) arrays with equal frames")
         if not fps > 0:
             raise InputError(f"fps must be positive, got {fps}")
+        self._moving.update(trajs)  # their labels show no swivel value (it changes)
+        # the camera and the labels are placed for the whole motion, not its first frame
+        n_frames = next(iter(trajs.values())).shape[0]
+        sampled = range(0, n_frames, max(n_frames // 12, 1))
+        self._motion_points = np.vstack([self._motion_points, *(
+            np.asarray(self._frame_points(traj[i])) for traj in trajs.values()
+            for i in sampled)])
         for name, traj in trajs.items():
             self.add_posture(name, traj[0], elbow_circle=elbow_circle and len(self._frames) >= 3,
                              manipulability=manipulability)
@@ -606,8 +716,7 @@ class ArmViewer:
                     for j, placement in enumerate(self._placements(traj[i])[1:], start=1):
                         frame[self.model.names[j]].set_transform(placement)
                 with anim.at_frame(self._root["postures"][name], i) as frame:
-                    frame["label"].set_transform(_homogeneous(
-                        _FACING_FRONT, self._label_position(name, traj[i])))
+                    _animate_transform(frame["leader"], self._leader(name, traj[i]))
                 ann = self._root["annotations"][name]
                 if elbow_circle and len(self._frames) >= 3:
                     centre, u, v, n, radius, _ = self._circle_geometry(traj[i])
@@ -632,8 +741,11 @@ class ArmViewer:
         Returns:
             The page (the three.js bundle inline, no network access).
         """
+        note = AXES_NOTE + (" φ: the swivel angle of each still posture." if any(
+            n not in self._moving for n in self._postures) and len(self._frames) >= 3 else "")
         return render_static_html(self.recorder.packed_commands(), title=title,
-                                  legend=self.legend(), caption=caption)
+                                  legend=self.legend(), caption=" ".join(
+                                      t for t in (caption.strip(), note) if t))
 
     def save_html(self, path, **kwargs):
         """Write :meth:`static_html` to ``path`` atomically; returns the path."""
@@ -659,9 +771,14 @@ class ArmViewer:
             axis = -axis
         direction = 0.6 * axis + front
         direction /= max(float(np.linalg.norm(direction)), 1e-9)
-        reach = max(float(np.linalg.norm(w - s)), 0.3)
-        target = (s + w) / 2.0
-        return target + 2.0 * reach * direction, target
+        # look at the middle of everything drawn, from a distance at which it and the
+        # label column beside it fill the view (meshcat's 75-degree vertical field)
+        points = self._scene_points()
+        target = 0.5 * (points.min(axis=0) + points.max(axis=0))
+        radius = max(float(np.max(np.linalg.norm(points - target, axis=1))), 0.15)
+        half = math.tan(math.radians(CAMERA_FOV_DEG / 2.0))
+        distance = 1.45 * max(1.1 * radius, (radius + 1.1 * LABEL_SIZE) / 1.5) / half
+        return target + distance * direction, target
 
     def _auto_camera(self) -> None:
         chosen = self.camera_for_postures()
@@ -671,7 +788,8 @@ class ArmViewer:
     def set_camera(self, position: Any, target: Any = (0.0, 0.0, -0.2)) -> None:
         """Place the default camera (base-frame coordinates, z up) [m].
 
-        Without a call, the camera follows :meth:`camera_for_postures`.
+        Without a call, the camera follows :meth:`camera_for_postures`. The labels and
+        the axes are placed again to face it.
 
         Args:
             position: camera position, shape ``(3,)``.
@@ -679,8 +797,11 @@ class ArmViewer:
         """
         self._camera_chosen = True
         self._place_camera(position, target)
+        self._layout()
 
     def _place_camera(self, position: Any, target: Any) -> None:
+        self._camera = (np.asarray(position, dtype=float).reshape(3),
+                        np.asarray(target, dtype=float).reshape(3))
         p = np.asarray(position, dtype=float) - np.asarray(target, dtype=float)
         # meshcat's camera lives in a y-up frame under /Cameras/default/rotated.
         self._vis["/Cameras/default"].set_transform(
@@ -726,9 +847,21 @@ class _TeeWindow:
 
 
 
-#: Rotation of a text plane (normal +z, text up +y) so that it faces a viewer in
-#: front of the subject (normal +y, text up +z, text running towards -x).
-_FACING_FRONT = np.array([[-1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, 1.0, 0.0]])
+
+def _segment(start: np.ndarray, end: np.ndarray) -> np.ndarray:
+    """Maps the unit segment from the origin along local x onto ``start`` -> ``end``."""
+    d = np.asarray(end, float) - np.asarray(start, float)
+    length = max(float(np.linalg.norm(d)), 1e-6)
+    x = d / length if length > 1e-6 else np.array([1.0, 0.0, 0.0])
+    helper = np.array([0.0, 0.0, 1.0]) if abs(x[2]) < 0.9 else np.array([1.0, 0.0, 0.0])
+    y = np.cross(helper, x)
+    y /= np.linalg.norm(y)
+    t = np.eye(4)
+    t[:3, 0] = length * x
+    t[:3, 1] = y
+    t[:3, 2] = np.cross(x, y)
+    t[:3, 3] = start
+    return t
 
 
 def _circle_transform(centre, u, v, n, radius) -> np.ndarray:
