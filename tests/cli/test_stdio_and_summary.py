@@ -192,3 +192,43 @@ def test_a_recording_without_units_names_the_units_flag_which_fixes_it(tmp_path,
     assert err.startswith("armposture reaching: error:") and "length unit" not in err, err
     # ... and that error names the flag that fixes it
     assert "--markers" in err and "pyomeca_box_lifting" in err, err
+
+
+def test_the_simulated_reaching_study_ends_with_its_summary_line(tmp_path, capsys):
+    out = tmp_path / "r"
+    assert main(["reaching", "-o", str(out), "--quick", "--no-criterion-two"]) == 0
+    summary = last_line(capsys.readouterr().err)
+    assert summary.startswith("armposture reaching: SIMULATED protocol") and str(out) in summary
+    files = [p for p in out.iterdir() if not p.name.startswith(".")]  # not the record
+    tables = [p for p in files if p.suffix in (".csv", ".json")]
+    figures = [p for p in files if p.suffix == ".png"]
+    assert f"{len(tables)} tables and {len(figures)} figures" in summary
+
+
+@pytest.mark.slow
+def test_the_wrist_study_ends_with_its_summary_line(tmp_path, capsys):
+    out = tmp_path / "w"
+    assert main(["wrist", "-o", str(out), "--quick", "--no-figures", "--seed", "1"]) == 0
+    summary = last_line(capsys.readouterr().err)
+    assert summary.startswith("armposture wrist: ") and "seed 1, quick" in summary
+    tables = [p for p in out.iterdir() if p.suffix in (".csv", ".json")
+              and not p.name.startswith(".")]  # not the folder's record
+    assert f"{len(tables)} tables and 0 figures" in summary, (summary, tables)
+
+
+def test_the_humans_command_ends_with_its_summary_line(tmp_path, capsys, monkeypatch):
+    # the study itself is tested in tests/humans; here only what the command prints
+    import armposture.studies.humans as study
+
+    def fake(data_dir, out_dir, **options):
+        return {"trials": {"ADL001FR1": {}, "ADL001FR2": {}},
+                "unprocessable": [{"item": "ADL002", "reason": "no static trial"}],
+                "summary": {}}
+
+    monkeypatch.setattr(study, "run_humans", fake)
+    assert main(["humans", str(tmp_path), "-o", str(tmp_path / "h"), "--quick"]) == 0
+    captured = capsys.readouterr()
+    assert "not processed: ADL002: no static trial" in captured.out
+    summary = last_line(captured.err)
+    assert summary.startswith("armposture humans: 2 trial(s) processed, 1 not")
+    assert str(tmp_path / "h") in summary
