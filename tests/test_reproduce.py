@@ -215,9 +215,10 @@ def test_quick_run_numbers_equal_the_stored_reference(quick_run):
     """Every number of metrics.json as at the reference commit (timings, dates, paths aside).
 
     The reference was first ``armposture reproduce --quick`` at fe50643, before the
-    layout change of issue 10; it was regenerated once the intended moves of issues
-    11, 15 and 16 had landed (see its commit). A change that moves a number fails here
-    and prints each one;
+    layout change of the package; it was regenerated when intended moves had landed
+    (each regeneration's commit lists the numbers that moved and why; the last: the
+    report's numbers from random draws became means over seeds with their spread). A
+    change that moves a number fails here and prints each one;
     when the move is intended, regenerate the reference and say why in the commit
     (``python -m armposture.report.compare_metrics`` compares two files by hand).
     """
