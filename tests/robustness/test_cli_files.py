@@ -1,7 +1,9 @@
 """CLI commands given bad file CONTENTS (not options rejected at parse time): a CSV in
 millimetres declared as metres, missing columns, NaN rows, empty files, header-only
 files, a folder where a file is expected, binary garbage; for ``swivel``,
-``reaching --recording``, ``view --csv`` and ``humans``.
+``reaching --recording``, ``reaching --static``, ``view --csv``, ``wrist --data`` and
+``humans`` (the other commands read no file: ``urdf``, ``export-c``, ``drawing`` and
+``reproduce`` only write).
 
 Each case: a non-zero exit with one line on standard error that names the file (or
 the folder) and the problem, no traceback, no output written; or the documented
@@ -218,6 +220,59 @@ def test_view_degrees_in_radian_columns_warn(tmp_path, capsys):
     code, _, err = _run(["view", "--csv", src, "--export", tmp_path / "v.html"], capsys)
     assert code == 0
     assert "joint4 = 5156.6 deg" in err and "q1_deg" in err
+
+
+# ---- reaching --static (the wheelchair trunk calibration) ------------------------------------
+
+STATIC_FILES = {
+    "empty": (b"", "empty", "static.c3d"),
+    "binary": (bytes(range(256)) * 8, "malformed", "static.c3d"),
+    "missing": ("missing", "not found", "static.c3d"),
+    "folder": (None, "folder", "static.c3d"),
+    "header only": ("# units: mm\ntime,A_x,A_y,A_z\n", "no data rows", "static.csv"),
+    "no unit line": ("time,A_x,A_y,A_z\n0,1,2,3\n", "units", "static.csv"),
+    "other marker set": ("tennis", "ScapulaL1", "kinematics_tennis_serve.c3d"),
+}
+CASE_CLASSES["CLI bad file contents: reaching --static (wheelchair calibration)"] = len(
+    STATIC_FILES) - 1  # the folder case is a known gap (xfail)
+
+
+@pytest.mark.parametrize("case", sorted(STATIC_FILES))
+def test_reaching_static_bad_file(case, shared_data, tmp_path, capsys):
+    recording = shared_data / "kineticstoolkit" / "kinematics_racing_propulsion.c3d"
+    if not recording.is_file():
+        pytest.skip("kineticstoolkit wheelchair recording not in ../shared/data")
+    if case == "folder":
+        pytest.xfail("read_c3d reports a folder given as a file as 'not found' (mocap/c3d.py; "
+                     "its owner is told)")
+    content, words, name = STATIC_FILES[case]
+    static = tmp_path / name
+    if content == "tennis":
+        static = shared_data / "kineticstoolkit" / name
+    elif content != "missing":
+        _write(static, content)
+    out = tmp_path / "r"
+    code, _, err = _run(["reaching", "--recording", recording, "--markers",
+                         "kineticstoolkit_wheelchair", "--static", static, "--quick",
+                         "--no-criterion-two", "-o", out], capsys)
+    _refused(code, err, words, name)
+    assert not out.exists()
+
+
+# ---- wrist --data ---------------------------------------------------------------------------
+
+CASE_CLASSES["CLI bad file contents: wrist --data (a file, a missing folder)"] = 2
+
+
+@pytest.mark.parametrize("case", ["a file", "missing"])
+def test_wrist_bad_data_folder(case, tmp_path, capsys):
+    data = tmp_path / "recordings"
+    if case == "a file":
+        data.write_text("x")
+    out = tmp_path / "w"
+    code, _, err = _run(["wrist", "--quick", "--no-figures", "--data", data, "-o", out], capsys)
+    _refused(code, err, "no such folder", "recordings")
+    assert not out.exists()
 
 
 # ---- humans DATA_DIR ------------------------------------------------------------------------

@@ -96,6 +96,9 @@ EXEMPT: dict[str, str] = {
         "armposture.datasets.Sample",
     )},
     "armposture.kinematics.ArmKinematics": "a typing Protocol (no constructor)",
+    "armposture.criteria.closed_form_kernel": (
+        "the array-API kernel (xp, a SwivelFrame and coordinate arrays) that criterion_one "
+        "and the C export call with checked inputs; its cases are criterion_one's"),
     "armposture.criteria.criteria_dir": _NO_ARGS,
     "armposture.datasets.local_folder": _NO_ARGS,
     "armposture.datasets.data_folder": _NO_ARGS,
@@ -107,15 +110,7 @@ _TODO = "no case written yet: a known gap of the suite, to close (not a reason t
 #: Public callables still without cases: gaps of the suite, listed here so that the
 #: list cannot grow unnoticed (a new public callable without a case fails the test).
 PENDING: dict[str, str] = {
-    'armposture.kinematics.frame_jacobian_and_position': _TODO,
-    'armposture.kinematics.frame_position_jacobian': _TODO,
-    'armposture.criteria.CriterionOneConfig': _TODO,
-    'armposture.criteria.CriterionTwoConfig': _TODO,
-    'armposture.criteria.check_against_pinocchio': _TODO,
-    'armposture.criteria.closed_form_kernel': _TODO,
-    'armposture.criteria.fit_weight_to_recording': _TODO,
     'armposture.criteria.path_costs': _TODO,
-    'armposture.mocap.ArmMarkerMap': _TODO,
     'armposture.datasets.fetch_ue_adl': _TODO,
 }
 
