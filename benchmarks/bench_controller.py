@@ -68,7 +68,7 @@ for crit, rate, number in (("one", 1000.0, 400 if quick else 2000),
         update()
     out["stream_" + crit] = best(update, 5 if quick else 7, number)
 t2, w2 = reach([0.15, 0.25, -0.25], [-0.05, 0.40, 0.05], 0.5 if quick else 1.0, 100.0)
-out["batch_two"] = best(lambda: criterion_two(arm, t2, w2, -0.3), 2 if quick else 3, 1) / (
+out["batch_two"] = best(lambda: criterion_two(arm, t2, w2, -0.3), 2 if quick else 9, 1) / (
     len(t2) - 1)
 print(json.dumps(out))
 """
@@ -113,7 +113,7 @@ int main(int argc, char **argv) {
     const double feasible[3] = {0.1, 0.35, -0.2}, moved[3] = {-0.237, -0.19, 0.2};
     int n = argc > 1 ? 20000 : 200000, k;
     double best_f = 1e30, best_m = 1e30, x;
-    for (k = 0; k < 5; ++k) {
+    for (k = 0; k < 15; ++k) { /* the best of 15 rounds: the machine is shared */
         x = run(feasible, n); if (x < best_f) best_f = x;
         x = run(moved, n / 4); if (x < best_m) best_m = x;
     }
