@@ -197,7 +197,12 @@ def test_a_recording_without_units_names_the_units_flag_which_fixes_it(tmp_path,
 def test_the_simulated_reaching_study_ends_with_its_summary_line(tmp_path, capsys):
     out = tmp_path / "r"
     assert main(["reaching", "-o", str(out), "--quick", "--no-criterion-two"]) == 0
-    summary = last_line(capsys.readouterr().err)
+    captured = capsys.readouterr()
+    # progress on standard error, results on standard output, not mixed
+    progress = captured.err.splitlines()[:-1]
+    assert progress and not set(progress) & set(captured.out.splitlines())
+    assert "posture difference" in captured.out
+    summary = last_line(captured.err)
     assert summary.startswith("armposture reaching: SIMULATED protocol") and str(out) in summary
     files = [p for p in out.iterdir() if not p.name.startswith(".")]  # not the record
     tables = [p for p in files if p.suffix in (".csv", ".json")]

@@ -38,6 +38,7 @@ __all__ = [
     "flat_index",
     "name_rows",
     "output_folder",
+    "progress",
     "record_of",
     "seed",
     "stdin_to_file",
@@ -127,6 +128,11 @@ def folder(text: str) -> str:
             "'-' (standard input/output) cannot be a folder: this command reads or writes "
             "several files; give a folder name such as out/run1")
     return text
+
+
+def progress(message: str) -> None:
+    """A progress line of a study (on standard error, as the summary)."""
+    print(message, file=sys.stderr, flush=True)
 
 
 def summary(command: str, text: str) -> None:

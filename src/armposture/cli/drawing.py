@@ -10,7 +10,6 @@ EXO-UL7 joint trajectories), and writes CSV/JSON tables and PNG figures in ``-o 
 from __future__ import annotations
 
 import argparse
-import sys
 
 from ._common import add_study_subcommand
 
@@ -49,16 +48,12 @@ def run(args: argparse.Namespace) -> int:
     from pathlib import Path
 
     from ..studies.drawing import PAPER_FIG8_DEG, run_inverse_study, run_study
-    from ._common import final_path, output_folder, summary
+    from ._common import final_path, output_folder, progress, summary
 
     out = Path(args.out)
-
-    def say(msg: str) -> None:
-        print(msg, file=sys.stderr)
-
     with output_folder(args, out) as build:
-        sr = run_study(build, quick=args.quick, seed=args.seed, progress=say)
-        inv = run_inverse_study(build, quick=args.quick, side=args.side, progress=say)
+        sr = run_study(build, quick=args.quick, seed=args.seed, progress=progress)
+        inv = run_inverse_study(build, quick=args.quick, side=args.side, progress=progress)
     m = sr.metrics
     print(f"mean |Psi|, beta 180 deg out of phase: "
           f"{m['fig8_mean_abs_elevation_out_of_phase_deg']:.1f} deg "

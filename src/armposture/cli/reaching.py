@@ -95,7 +95,7 @@ def run(args: argparse.Namespace) -> int:
     """Run the study and print where the outputs are."""
     from pathlib import Path
 
-    from ._common import output_folder, summary
+    from ._common import output_folder, progress, summary
 
     out = Path(args.out)
     if args.recording:
@@ -104,7 +104,7 @@ def run(args: argparse.Namespace) -> int:
 
     with output_folder(args, out) as build:
         analysis, tables, figures = run_study(build, quick=args.quick, seed=args.seed,
-                                              progress=lambda m: print(m, flush=True),
+                                              progress=progress,
                                               criterion_two=not args.no_criterion_two,
                                               subject=args.subject, rate=args.rate)
     s = summary_dict(analysis)

@@ -52,7 +52,7 @@ def run(args: argparse.Namespace) -> int:
 
     from ..exceptions import DataFileError
     from ..studies.wrist import run_study
-    from ._common import output_folder, summary
+    from ._common import output_folder, progress, summary
 
     if args.data and not Path(args.data).is_dir():
         raise DataFileError(f"--data {args.data}: no such folder of recordings.")
@@ -60,7 +60,7 @@ def run(args: argparse.Namespace) -> int:
         res = run_study(
             build, quick=args.quick, seed=args.seed,
             data_dir=Path(args.data) if args.data else None, figures=not args.no_figures,
-            progress=lambda m: print(m, flush=True),
+            progress=progress,
         )
     cg, idr = res["clock_game"], res["identification"]
     print(f"Fick C5 = {res['fick_C5']:+.12f}, Helmholtz C5 = {res['helmholtz_C5']:+.12f}, "
