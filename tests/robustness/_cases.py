@@ -64,6 +64,7 @@ BAD_VARIANTS: dict[str, tuple[str, ...]] = {
     "lag": ("None", "text", "complex", "nan", "inf", "array", "off grid"),  # [deg]
     "optional points": ("text", "complex", "nan", "inf", "wrong shape"),
     "output folder": ("None",),  # a missing folder is created
+    "names": ("None", "text", "number", "empty list"),  # a tuple of marker names
 }
 
 

@@ -9,6 +9,7 @@ succeed and return finite numbers, so that each case tests the one bad argument.
 
 from __future__ import annotations
 
+import os
 import warnings
 
 import numpy as np
@@ -170,7 +171,7 @@ def test_good_call_succeeds_with_finite_numbers(spec_name, tmp_path):
 def test_bad_argument_raises_specific_error_naming_it(spec_name, argument, variant, tmp_path):
     spec = SPECS[spec_name]
     known = spec.known.get((argument, variant))
-    if known:
+    if known and not os.environ.get("ARMPOSTURE_RUN_KNOWN_GAPS"):  # set it to re-check gaps
         pytest.xfail(known)
     kwargs = spec.good()
     kind = spec.kinds[argument]

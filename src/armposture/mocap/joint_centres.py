@@ -32,6 +32,7 @@ from typing import Any, ClassVar
 
 import numpy as np
 
+from .._validation import as_choice, as_instances, as_text, as_vectors, check_fields, check_instance
 from ..exceptions import DegenerateFitError, InputError
 from .axes import base_from_lab_matrix, thorax_rotation, to_base_frame
 from .recording import Recording
@@ -67,6 +68,22 @@ class _MarkerRule:
     """Base of the rules: :meth:`markers` reads the fields named in ``_MARKER_FIELDS``."""
 
     _MARKER_FIELDS: ClassVar[tuple[str, ...]]
+
+    def __post_init__(self) -> None:
+        """Check the marker-name fields: text, or non-empty tuples of names where typed so."""
+        from dataclasses import fields
+
+        types = {f.name: str(f.type) for f in fields(self)}  # type: ignore[arg-type]
+        for name in self._MARKER_FIELDS:
+            label = f"{type(self).__name__}.{name}"
+            value = getattr(self, name)
+            if not types[name].startswith("tuple"):
+                as_text(value, label)
+                continue
+            for item in as_instances(value, label, (str, tuple, list), empty=False):
+                if not isinstance(item, str):
+                    for n in as_instances(item, label, str, empty=False):
+                        as_text(n, label)
 
     def markers(self) -> tuple[str, ...]:
         """Names of the markers this rule reads, in the order of its fields."""
@@ -116,6 +133,10 @@ class EpicondyleOffset(_MarkerRule):
 
     _MARKER_FIELDS = ("lateral",)
 
+    def __post_init__(self) -> None:
+        super().__post_init__()
+        check_fields(self, half_width="positive")
+
 
 @dataclass(frozen=True)
 class AcromionOffset(_MarkerRule):
@@ -131,6 +152,10 @@ class AcromionOffset(_MarkerRule):
     fraction: float = 0.17
 
     _MARKER_FIELDS = ("acromion",)
+
+    def __post_init__(self) -> None:
+        super().__post_init__()
+        check_fields(self, fraction="positive")
 
 
 @dataclass(frozen=True)
@@ -213,6 +238,14 @@ class ArmMarkerMap:
     head: PointRule | None = None
     notes: str = ""
     trunk: StaticClusterTrunk | None = None
+
+    def __post_init__(self) -> None:
+        as_text(self.name, "ArmMarkerMap.name")
+        as_choice(self.side, "ArmMarkerMap.side", ("right", "left"))
+        as_text(self.lab_axes, "ArmMarkerMap.lab_axes")
+        rules = (Marker, Midpoint, EpicondyleOffset, AcromionOffset, FunctionalSphere)
+        for name in ("shoulder", "elbow", "wrist"):
+            check_instance(getattr(self, name), f"ArmMarkerMap.{name}", rules)
 
     def required_markers(self) -> tuple[str, ...]:
         """Every marker the mapping reads."""
@@ -346,6 +379,9 @@ def fit_sphere_centre(points: list[np.ndarray]) -> tuple[np.ndarray, np.ndarray,
         DegenerateFitError: fewer than 10 samples, or samples with too little spread
             (the rotation explored is too small to locate a centre).
     """
+    points = [as_vectors(p, f"points[{k}]", finite=False)
+              for k, p in enumerate(as_instances(points, "points", (np.ndarray, list, tuple),
+                                                 empty=False))]
     rows, rhs = [], []
     k_count = len(points)
     for k, p in enumerate(points):
@@ -448,6 +484,10 @@ def joint_centres(
         InputError: unknown preset name.
         DegenerateFitError: the functional shoulder fit is undetermined.
     """
+    check_instance(recording, "recording", Recording)
+    if static is not None:
+        check_instance(static, "static", Recording)
+    check_instance(mapping, "mapping", (ArmMarkerMap, str))
     if isinstance(mapping, str):
         if mapping not in PRESETS:
             raise InputError(f"unknown marker map {mapping!r}; presets: {', '.join(PRESETS)}")
