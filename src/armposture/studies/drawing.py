@@ -299,36 +299,7 @@ def run_study(
         ["delta2_deg", "mean_abs_elevation_deg", "sd_abs_elevation_deg", "motions"],
         list(zip(*(f8[k].tolist() for k in ("delta2_deg", "mean_abs_elevation_deg",
                                             "sd_abs_elevation_deg", "motions")), strict=True)))
-    rows = []
-    for d2 in (180.0, 120.0):
-        m = fig9_maps(result, d2)
-        for i, d1 in enumerate(m["phases_deg"]):
-            for j, d3 in enumerate(m["phases_deg"]):
-                rows.append([d2, float(d1), float(d3), float(m["mean_abs_azimuth_deg"][i, j]),
-                             float(m["axial_mean_azimuth_deg"][i, j])])
-    sr.tables["Fig 9: azimuth over the yaw lags"] = write_csv(
-        out_dir / "drawing_fig9.csv",
-        ["delta2_deg", "delta1_deg", "delta3_deg", "mean_abs_azimuth_deg",
-         "axial_mean_azimuth_deg"], rows)
-    rows = []
-    for d3 in (60.0, 240.0):
-        c = fig10_curves(result, d3)
-        for k in range(c["delta1_deg"].size):
-            rows.append([d3, float(c["delta1_deg"][k]), float(c["axial_mean_azimuth_deg"][k]),
-                         float(c["axial_sd_azimuth_deg"][k]), float(c["mean_abs_azimuth_deg"][k])])
-    sr.tables["Fig 10: azimuth against delta1"] = write_csv(
-        out_dir / "drawing_fig10.csv",
-        ["delta3_deg", "delta1_deg", "axial_mean_azimuth_deg", "axial_sd_azimuth_deg",
-         "mean_abs_azimuth_deg"], rows)
-    rows = []
-    for d2 in (180.0, 0.0):
-        c = fig11_curves(result, delta2_deg=d2)
-        for a, d1 in enumerate(c["delta1_deg"]):
-            for k, d3 in enumerate(c["delta3_deg"]):
-                rows.append([d2, float(d1), float(d3), float(c["mean_slant_deg"][a, k])])
-    sr.tables["Fig 11: slant against delta3"] = write_csv(
-        out_dir / "drawing_fig11.csv", ["delta2_deg", "delta1_deg", "delta3_deg",
-                                        "mean_slant_deg"], rows)
+    sr.tables.update(_curve_tables(result, out_dir))
     sr.tables["random ranges"] = write_csv(
         out_dir / "drawing_ranges.csv", ["parameter", "low_deg", "high_deg"],
         [[k, lo, hi] for k, (lo, hi) in sr.ranges_deg.items()])
@@ -360,6 +331,41 @@ def run_study(
     sr.tables["study metrics (JSON)"] = write_json(
         out_dir / "drawing_metrics.json", {"metrics": metrics, "ranges_deg": sr.ranges_deg})
     return sr
+
+
+def _curve_tables(result: SimulationResult, out_dir: Path) -> dict[str, Path]:
+    """The CSV tables of Figs 9-11: one block of rows per lag of each figure's panels."""
+
+    def fig9(d2: float) -> list[list[float]]:
+        m = fig9_maps(result, d2)
+        return [[d2, float(d1), float(d3), float(m["mean_abs_azimuth_deg"][i, j]),
+                 float(m["axial_mean_azimuth_deg"][i, j])]
+                for i, d1 in enumerate(m["phases_deg"]) for j, d3 in enumerate(m["phases_deg"])]
+
+    def fig10(d3: float) -> list[list[float]]:
+        c = fig10_curves(result, d3)
+        return [[d3, float(c["delta1_deg"][k]), float(c["axial_mean_azimuth_deg"][k]),
+                 float(c["axial_sd_azimuth_deg"][k]), float(c["mean_abs_azimuth_deg"][k])]
+                for k in range(c["delta1_deg"].size)]
+
+    def fig11(d2: float) -> list[list[float]]:
+        c = fig11_curves(result, delta2_deg=d2)
+        return [[d2, float(d1), float(d3), float(c["mean_slant_deg"][a, k])]
+                for a, d1 in enumerate(c["delta1_deg"]) for k, d3 in enumerate(c["delta3_deg"])]
+
+    specs = (
+        ("Fig 9: azimuth over the yaw lags", "drawing_fig9.csv", (180.0, 120.0), fig9,
+         ["delta2_deg", "delta1_deg", "delta3_deg", "mean_abs_azimuth_deg",
+          "axial_mean_azimuth_deg"]),
+        ("Fig 10: azimuth against delta1", "drawing_fig10.csv", (60.0, 240.0), fig10,
+         ["delta3_deg", "delta1_deg", "axial_mean_azimuth_deg", "axial_sd_azimuth_deg",
+          "mean_abs_azimuth_deg"]),
+        ("Fig 11: slant against delta3", "drawing_fig11.csv", (180.0, 0.0), fig11,
+         ["delta2_deg", "delta1_deg", "delta3_deg", "mean_slant_deg"]),
+    )
+    return {caption: write_csv(out_dir / name, header,
+                               [row for lag in lags for row in block(lag)])
+            for caption, name, lags, block, header in specs}
 
 
 def simulated_power_law(result: SimulationResult, *, n: int,
