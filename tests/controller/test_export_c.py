@@ -215,7 +215,7 @@ def test_criterion_two_step_in_c_follows_the_numpy_criterion_two(tmp_path, monke
     reach from the first sample's state, against criterion_two on its NumPy path
     (Fan + the vectorised Newton-Euler: other arithmetic)."""
     from armposture.criteria import criterion_two
-    from armposture.criteria.export_c import export_criterion_two_c
+    from armposture.criteria.export_c2 import export_criterion_two_c
 
     export_criterion_two_c(tmp_path)
     (tmp_path / "main.c").write_text(C2_DRIVER)

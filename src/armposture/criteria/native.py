@@ -290,7 +290,7 @@ def cache_dir() -> Path:
     return Path(env) if env else Path.home() / ".cache" / "armposture"
 
 
-def _expressions(arm: Arm, joints, locked_wrist) -> tuple[Any, Any, Any, Any]:
+def kernel_expressions(arm: Arm, joints, locked_wrist) -> tuple[Any, Any, Any, Any]:
     """The per-candidate posture, the four-branch, the dynamics and the set-up functions.
 
     The candidate is split in two so that the C skips the torques of postures outside
@@ -370,7 +370,7 @@ def _expressions(arm: Arm, joints, locked_wrist) -> tuple[Any, Any, Any, Any]:
     return posture, branches, dynamics, setup
 
 
-def _source(posture: Any, branches: Any, dynamics: Any, setup: Any) -> str:
+def kernel_source(posture: Any, branches: Any, dynamics: Any, setup: Any) -> str:
     import casadi as ca
 
     from .export_c import strip_exported_api
@@ -622,7 +622,7 @@ def candidate_evaluator(arm: Arm, joints=(1, 2, 3, 4),
     except (AttributeError, OSError, TypeError, ValueError):
         return None
     return _cached(_LOADED, key, f"armposture_c2_{key}.so",
-                   lambda: _source(*_expressions(arm, tuple(joints), locked_wrist)),
+                   lambda: kernel_source(*kernel_expressions(arm, tuple(joints), locked_wrist)),
                    CandidateEvaluator)
 
 
