@@ -25,7 +25,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from .._validation import as_array, as_float, as_vectors
+from .._validation import as_array, as_float, as_vectors, check_instance
 from ..exceptions import DegenerateFitError, InputError, ShapeError
 from ..kinematics.angles import wrap_angle
 from ..kinematics.swivel import swivel_angle
@@ -157,9 +157,11 @@ def fit_weight_to_recording(
         ``(fit, series)`` with the series ``measured``, ``one``, ``two``,
         ``combined`` (swivel angles [rad], ``(frames,)``).
     """
+    from ..kinematics import Arm as ArmClass
     from .criterion_one import criterion_one
     from .criterion_two import criterion_two
 
+    check_instance(arm, "arm", ArmClass)
     s = as_vectors(shoulder, "shoulder")
     e = as_vectors(elbow, "elbow")
     w = as_vectors(wrist, "wrist")

@@ -15,8 +15,17 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from .._validation import as_path
-from ..exceptions import ConfigError
+from .._validation import (
+    as_choice,
+    as_float,
+    as_instances,
+    as_int,
+    as_path,
+    as_text,
+    as_vectors,
+    check_fields,
+)
+from ..exceptions import ConfigError, InputError
 
 __all__ = [
     "ELBOW_CHOICES",
@@ -164,6 +173,14 @@ class CriterionOneConfig:
     jacobian: str
     source: str = ""
 
+    def __post_init__(self) -> None:
+        put = object.__setattr__
+        for name in ("target_per_height", "reference"):
+            put(self, name, _three(getattr(self, name), f"CriterionOneConfig.{name}"))
+        as_choice(self.elbow_choice, "CriterionOneConfig.elbow_choice", ELBOW_CHOICES)
+        as_choice(self.jacobian, "CriterionOneConfig.jacobian", JACOBIAN_CHOICES)
+        check_fields(self, resolution="positive", source="text")
+
     def target_in_shoulder(self, height: float, side: str | None = "right"):
         """Target relative to the shoulder centre for a subject [m], shape ``(3,)``.
 
@@ -212,6 +229,18 @@ class CriterionTwoConfig:
     source: str = ""
     window_s: float | None = None
 
+    def __post_init__(self) -> None:
+        as_choice(self.filter_method, "CriterionTwoConfig.filter_method", FILTER_METHODS)
+        check_fields(self, window_length="count or None", polyorder="index",
+                     cutoff_hz="positive", order="count", resolution="positive",
+                     local_resolution="positive", source="text", window_s="positive or None")
+        joints = as_instances(self.joints, "CriterionTwoConfig.joints", object, empty=False)
+        object.__setattr__(self, "joints", tuple(
+            as_int(j, f"CriterionTwoConfig.joints[{i}]", low=1, high=7)
+            for i, j in enumerate(joints)))
+        object.__setattr__(self, "locked_wrist",
+                           _three(self.locked_wrist, "CriterionTwoConfig.locked_wrist"))
+
     def window_samples(self, rate: float) -> int:
         """The Savitzky-Golay window [samples] at a sampling rate.
 
@@ -246,6 +275,19 @@ class CombinedConfig:
 
     weight: float
     source: str = ""
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "weight", as_float(self.weight, "CombinedConfig.weight",
+                                                    low=0.0, high=1.0))
+        as_text(self.source, "CombinedConfig.source")
+
+
+def _three(value: Any, name: str) -> tuple[float, float, float]:
+    """A finite 3-vector field as a tuple of floats."""
+    v = as_vectors(value, name)
+    if v.shape != (3,):
+        raise InputError(f"{name} must have shape (3,), got shape {v.shape}.")
+    return (float(v[0]), float(v[1]), float(v[2]))
 
 
 def load_criterion_one(path: Path | str | None = None) -> CriterionOneConfig:

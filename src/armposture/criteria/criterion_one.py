@@ -48,7 +48,7 @@ from typing import TYPE_CHECKING, Any, NamedTuple
 
 import numpy as np
 
-from .._validation import as_broadcast_vectors, as_float
+from .._validation import as_broadcast_vectors, as_float, as_vectors
 from ..exceptions import InputError, SingularConfigurationError, UnreachableError
 from ..kinematics.manipulability import (
     frame_jacobian_and_position,
@@ -343,6 +343,13 @@ def manipulability_projection(
     Returns:
         ``(projection, u1)``: the projection [m] and ``u1``, shape ``(3,)``.
     """
+    from .._validation import as_choice, check_instance
+    from ..kinematics import Arm as ArmClass
+
+    check_instance(arm, "arm", ArmClass)
+    q = as_vectors(q, "q", arm.nq)
+    target = as_vectors(target, "target")
+    as_choice(jacobian, "jacobian", ("shoulder_angular_velocity", "joint_rates"))
     jac, w = frame_jacobian_and_position(arm.model, arm.data, q, arm.geometry.frame_ids["wrist"])
     s = np.asarray(arm.shoulder, dtype=float)
     jv = jac[:, :4]

@@ -50,7 +50,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from .._validation import as_float, as_vectors
+from .._validation import as_float, as_vectors, check_instance
 from ..exceptions import InputError, JointLimitError, SingularConfigurationError, UnreachableError
 from ..kinematics import wrap_angle, wrap_angle_closed_below
 from .config import CriterionTwoConfig, load_criterion_two
@@ -127,6 +127,9 @@ class LockedWristDynamics:
 
     def __init__(self, arm: Arm, joints=(1, 2, 3, 4), locked_wrist=(0.0, 0.0, 0.0)) -> None:
         import pinocchio as pin
+
+        if not hasattr(arm, "model"):  # only the Pinocchio model is read
+            _check_arm(arm)
 
         self._pin = pin
         self.model = arm.model
@@ -207,6 +210,13 @@ class CriterionTwoResult:
     def total_work(self) -> float:
         """Sum of the step costs [J]."""
         return float(np.sum(self.work))
+
+
+def _check_arm(arm: object) -> None:
+    """Refuse anything but an :class:`armposture.Arm` (None, text, a number...)."""
+    from ..kinematics import Arm as ArmClass
+
+    check_instance(arm, "arm", ArmClass)
 
 
 def _check_reach(arm: Arm, wrist: np.ndarray) -> None:
@@ -484,6 +494,9 @@ class GreedyStepper:
     def __init__(self, arm: Arm, config: CriterionTwoConfig, *,
                  native: bool | None = None) -> None:
         from ..exceptions import ModelError
+
+        _check_arm(arm)
+        check_instance(config, "config", CriterionTwoConfig)
 
         self.native = None
         if native is not False:
@@ -815,6 +828,9 @@ def criterion_two(
             set of the first sample; by default it is moved to the nearest feasible
             angle (``result.moved[0]``).
     """
+    _check_arm(arm)
+    if config is not None:
+        check_instance(config, "config", CriterionTwoConfig)
     config = config or load_criterion_two()
     w = as_vectors(wrist, "wrist", finite=False)
     if w.ndim != 2:

@@ -41,6 +41,10 @@ class SwivelFan:
     """
 
     def __init__(self, arm: Arm) -> None:
+        from .._validation import check_instance
+        from ..kinematics import Arm as ArmClass
+
+        check_instance(arm, "arm", ArmClass)
         if arm.nq < 4:
             raise ModelError("the arm model needs at least 4 joints (3 shoulder, 1 elbow).")
         self.arm = arm

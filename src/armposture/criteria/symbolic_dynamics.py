@@ -173,9 +173,12 @@ def check_against_pinocchio(
     """
     import pinocchio as pin
 
+    from .._validation import as_int
+
+    samples = as_int(samples, "samples", low=1)
+    rng = np.random.default_rng(as_int(seed, "seed", low=0))
     symbolic = symbolic or SymbolicArm(model)
     data = model.createData()
-    rng = np.random.default_rng(seed)
     low = np.where(np.isfinite(model.lowerPositionLimit), model.lowerPositionLimit, -np.pi)
     high = np.where(np.isfinite(model.upperPositionLimit), model.upperPositionLimit, np.pi)
     low, high = np.maximum(low, -np.pi), np.minimum(high, np.pi)

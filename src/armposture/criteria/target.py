@@ -25,7 +25,7 @@ from typing import Any
 
 import numpy as np
 
-from .._validation import as_vectors
+from .._validation import as_float, as_vectors, check_instance
 from ..exceptions import InputError, MarkerError, NonFiniteError, ShapeError
 from .config import CriterionOneConfig, load_criterion_one
 
@@ -60,7 +60,9 @@ def mouth_target(
         >>> [round(float(v), 4) for v in mouth_target(1.75)]  # 1.75 x (-0.1295, 0.046, 0.074)
         [-0.2266, 0.0805, 0.1295]
     """
-    height = float(height)
+    height = as_float(height, "height", unit="m")
+    if config is not None:
+        check_instance(config, "config", CriterionOneConfig)
     if not (0.5 < height < 2.5):
         raise InputError(f"height must be a body height in metres in (0.5, 2.5), got {height}.")
     if side not in ("right", "left", None):
@@ -175,7 +177,10 @@ def target_from_head_markers(
             nothing is filled here (fill gaps first, :mod:`armposture.mocap`).
         ShapeError: trajectories of different lengths.
     """
-    if len(names) == 0:
+    from .._validation import as_instances
+
+    check_instance(markers, "markers", Mapping)
+    if len(as_instances(names, "names", str)) == 0:
         raise InputError("give at least one head marker name.")
     trajectories = []
     for name in names:
