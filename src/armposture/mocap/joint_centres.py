@@ -70,10 +70,14 @@ class _MarkerRule:
     _MARKER_FIELDS: ClassVar[tuple[str, ...]]
 
     def __post_init__(self) -> None:
-        """Check the marker-name fields: text, or non-empty tuples of names where typed so."""
+        """Check the fields: names, and the numbers marked ``metadata={"positive": True}``.
+
+        A marker field is text, or a non-empty tuple of names where it is typed so.
+        """
         from dataclasses import fields
 
         types = {f.name: str(f.type) for f in fields(self)}  # type: ignore[arg-type]
+        positive = [f.name for f in fields(self) if f.metadata.get("positive")]  # type: ignore[arg-type]
         for name in self._MARKER_FIELDS:
             label = f"{type(self).__name__}.{name}"
             value = getattr(self, name)
@@ -84,6 +88,7 @@ class _MarkerRule:
                 if not isinstance(item, str):
                     for n in as_instances(item, label, str, empty=False):
                         as_text(n, label)
+        check_fields(self, **dict.fromkeys(positive, "positive"))
 
     def markers(self) -> tuple[str, ...]:
         """Names of the markers this rule reads, in the order of its fields."""
@@ -129,13 +134,9 @@ class EpicondyleOffset(_MarkerRule):
     """
 
     lateral: str
-    half_width: float = 0.035
+    half_width: float = field(default=0.035, metadata={"positive": True})
 
     _MARKER_FIELDS = ("lateral",)
-
-    def __post_init__(self) -> None:
-        super().__post_init__()
-        check_fields(self, half_width="positive")
 
 
 @dataclass(frozen=True)
@@ -149,13 +150,9 @@ class AcromionOffset(_MarkerRule):
     """
 
     acromion: str
-    fraction: float = 0.17
+    fraction: float = field(default=0.17, metadata={"positive": True})
 
     _MARKER_FIELDS = ("acromion",)
-
-    def __post_init__(self) -> None:
-        super().__post_init__()
-        check_fields(self, fraction="positive")
 
 
 @dataclass(frozen=True)
