@@ -126,6 +126,20 @@ def _recording_arrays() -> dict[str, np.ndarray]:
                 target=np.array([0.05, 0.2, 0.35]))
 
 
+def _ue_adl_kwargs(kwargs: dict) -> dict:
+    _ue_adl()  # skips without the UE-ADL recordings
+    return kwargs
+
+
+def _path_costs_kwargs() -> dict:
+    from armposture import criteria
+
+    t = np.linspace(0.0, 0.1, 11)
+    q4 = np.outer(np.linspace(0.0, 0.1, 11), [1.0, 0.5, -0.5, 1.0]) + [0.2, 0.3, 0.1, 1.0]
+    return dict(time=t, q4=q4, qd0=np.zeros(4), tau0=np.zeros(4),
+                dynamics=criteria.LockedWristDynamics(arm()))
+
+
 def _finite(bad: Any, out: Any) -> bool:
     return bool(np.all(np.isfinite(np.asarray(out, dtype=float))))
 
@@ -290,7 +304,7 @@ def _with_gaps(sp: Spec) -> Spec:
 def _package_specs() -> list[Spec]:
     """The remaining functions of the packages' ``__all__`` (kinematics, criteria, model,
     mocap, viz, reaching records)."""
-    from armposture import criteria, kinematics, mocap, model, reaching, viz
+    from armposture import criteria, datasets, kinematics, mocap, model, reaching, viz
 
     s: list[Spec] = []
     add = s.append
@@ -465,6 +479,13 @@ def _package_specs() -> list[Spec]:
                           elbow=mocap.Marker("E"), wrist=mocap.Marker("W")),
              {"name": "text", "side": "side", "shoulder": "object", "elbow": "object",
               "wrist": "object", "lab_axes": "text"}))
+    add(Spec("datasets.fetch_ue_adl", "H8", datasets.fetch_ue_adl,
+             lambda: _ue_adl_kwargs(dict(subject="ADL001", download=False)),
+             {"subject": "dataset name", "download": "flag"}))
+    add(Spec("criteria.path_costs", "H5", criteria.path_costs,
+             lambda: _path_costs_kwargs(),
+             {"time": "times", "q4": "object", "qd0": "object", "tau0": "object",
+              "dynamics": "object"}))
     add(Spec("reaching.TrialSpec", "H4", reaching.TrialSpec,
              lambda: dict(session=1, repeat=1, start=25, end=33),
              {"session": "count", "repeat": "count", "start": "count", "end": "count"}))

@@ -105,14 +105,9 @@ EXEMPT: dict[str, str] = {
     "armposture.datasets.ue_adl_folder": _NO_ARGS,
 }
 
-_TODO = "no case written yet: a known gap of the suite, to close (not a reason to skip)"
-
 #: Public callables still without cases: gaps of the suite, listed here so that the
 #: list cannot grow unnoticed (a new public callable without a case fails the test).
-PENDING: dict[str, str] = {
-    'armposture.criteria.path_costs': _TODO,
-    'armposture.datasets.fetch_ue_adl': _TODO,
-}
+PENDING: dict[str, str] = {}
 
 
 def _public() -> dict[str, object]:

@@ -124,7 +124,26 @@ def path_costs(
 
     Returns:
         ``(costs (frames - 1,) [J], torques (frames, n) [N m])``.
+
+    Raises:
+        InputError, ShapeError, NonFiniteError, TrajectoryError: an argument of the
+            wrong type, shape or value (the message names it).
     """
+    from .._validation import as_array, as_vectors, check_instance
+    from ..exceptions import ShapeError, TrajectoryError
+
+    check_instance(dynamics, "dynamics", LockedWristDynamics)
+    time = as_array(time, "time")
+    if time.ndim != 1 or time.size < 2 or not np.all(np.diff(time) > 0):
+        raise TrajectoryError(f"time must be strictly increasing, shape (frames,) with "
+                              f"frames >= 2 [s], got shape {time.shape}.")
+    q4 = as_vectors(q4, "q4", 4)
+    qd0 = as_vectors(qd0, "qd0", 4)
+    tau0 = as_array(tau0, "tau0")
+    if q4.shape != (time.size, 4) or qd0.shape != (4,) or tau0.shape != (len(dynamics.index),):
+        raise ShapeError(f"with {time.size} samples in time, q4 must have shape "
+                         f"({time.size}, 4), qd0 (4,) and tau0 ({len(dynamics.index)},); "
+                         f"got {q4.shape}, {qd0.shape}, {tau0.shape}.")
     dt = np.diff(time)
     qd = np.empty_like(q4)
     qd[0] = qd0
