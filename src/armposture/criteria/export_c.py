@@ -53,6 +53,7 @@ from __future__ import annotations
 
 import math
 import os
+from collections.abc import Callable
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -639,6 +640,52 @@ def strip_exported_api(code: str) -> str:
     return "\n".join(out) + "\n"
 
 
+def export_arm_sources(
+    directory: str | os.PathLike[str],
+    names: tuple[str, str],
+    sources: Callable[[Arm, str], tuple[str, str]],
+    *,
+    side: str,
+    body_mass: float,
+    height: float,
+) -> tuple[Path, Path]:
+    """Write a header and a C source generated for the EXO-UL7 of a subject.
+
+    The part the C exporters share (:func:`export_c` and
+    :func:`armposture.criteria.export_c2.export_criterion_two_c`): the folder is
+    checked, the arm is loaded and described, ``sources`` builds the two texts, each
+    file is written atomically (:func:`armposture.io_utils.atomic_write`).
+
+    Args:
+        directory: output folder (created if absent).
+        names: the file names of the header and the source (``"x.h"``, ``"x.c"``).
+        sources: ``sources(arm, subject) -> (header, source)``; ``subject`` reads
+            ``"EXO-UL7 right arm, body mass 75 kg, height 1.75 m"``.
+        side: ``"right"`` or ``"left"``.
+        body_mass: body mass [kg].
+        height: body height [m].
+
+    Returns:
+        The paths of the header and the source.
+
+    Raises:
+        InputError: a bad directory (None, not a path), side, mass or height.
+    """
+    from .._validation import as_path
+    from ..kinematics import load_exo_ul7
+
+    out = as_path(directory, "directory")
+    arm = load_exo_ul7(side, body_mass=body_mass, height=height)
+    subject = f"EXO-UL7 {side} arm, body mass {body_mass:g} kg, height {height:g} m"
+    texts = sources(arm, subject)
+    out.mkdir(parents=True, exist_ok=True)
+    paths = out / names[0], out / names[1]
+    for path, text in zip(paths, texts, strict=True):
+        with atomic_write(path, "w") as handle:
+            handle.write(text)
+    return paths
+
+
 def export_c(
     directory: str | os.PathLike[str],
     *,
@@ -661,22 +708,14 @@ def export_c(
     Raises:
         InputError: a bad directory (None, not a path), side, mass or height.
     """
-    from .._validation import as_path
-    from ..kinematics import load_exo_ul7
+    def sources(arm: Arm, subject: str) -> tuple[str, str]:
+        cfg = load_criterion_one()
+        mouth = np.asarray(arm.shoulder, float) + mouth_target(height, side)
+        expr = SwivelExpressions(arm, mouth, cfg.elbow_choice)
+        description = (f"{subject}, L1 = {arm.upper_arm_length:.6f} m, "
+                       f"L2 = {arm.forearm_length:.6f} m, mouth "
+                       f"{np.round(mouth, 6).tolist()} m, elbow {cfg.elbow_choice}")
+        return generate_sources(expr, description)
 
-    directory = as_path(directory, "directory")
-    arm = load_exo_ul7(side, body_mass=body_mass, height=height)
-    cfg = load_criterion_one()
-    mouth = np.asarray(arm.shoulder, float) + mouth_target(height, side)
-    expr = SwivelExpressions(arm, mouth, cfg.elbow_choice)
-    description = (f"EXO-UL7 {side} arm, body mass {body_mass:g} kg, height {height:g} m, "
-                   f"L1 = {arm.upper_arm_length:.6f} m, L2 = {arm.forearm_length:.6f} m, mouth "
-                   f"{np.round(mouth, 6).tolist()} m, elbow {cfg.elbow_choice}")
-    header, source = generate_sources(expr, description)
-    out = Path(directory)
-    out.mkdir(parents=True, exist_ok=True)
-    paths = out / "armposture_swivel.h", out / "armposture_swivel.c"
-    for path, text in zip(paths, (header, source), strict=True):
-        with atomic_write(path, "w") as handle:
-            handle.write(text)
-    return paths
+    return export_arm_sources(directory, ("armposture_swivel.h", "armposture_swivel.c"),
+                              sources, side=side, body_mass=body_mass, height=height)

@@ -175,6 +175,23 @@ static int ap_argmin(const double *c, int n, int stride) {
     return b;
 }
 
+/* A refinement of the search: the n candidates centre + offsets[i] into phi and rows
+   (OUTPUTS values each); when the least of their costs (the first minimum) is below
+   (*row)[0], *best_phi and *row become that candidate's. Returns the index of the least
+   cost, or -1 when the evaluation failed. */
+static int ap_refine(const double *in, const double *p, double centre, const double *offsets,
+                     int n, double *phi, double *rows, double *best_phi, const double **row) {
+    int i, k;
+    for (i = 0; i < n; ++i) phi[i] = centre + offsets[i];
+    if (armposture_c2_many(n, in, phi, p, rows)) return -1;
+    k = ap_argmin(rows, n, 17);
+    if (rows[17 * k] < (*row)[0]) {
+        *best_phi = phi[k];
+        *row = rows + 17 * k;
+    }
+    return k;
+}
+
 /* One greedy step of Criterion II, the search of GreedyStepper._search: the whole-circle
    grid, the previous angle and a local grid around 2 phi_prev - phi_before; a local grid
    around the best when it is not in that one; a fine grid; one parabolic step. grids:
@@ -192,7 +209,7 @@ int armposture_c2_step(armposture_c2_state *st, const double *wrist, double dt,
     const double *offsets = grids, *grid = grids + n_local, *fine_offsets = grid + n_grid;
     double in[17], p[19], best_phi, x;
     const double *row;
-    int i, j, k, best, n = n_local + n_grid + 1, used;
+    int i, j, best, n = n_local + n_grid + 1, used;
     for (j = 0; j < 3; ++j) in[j] = wrist[j];
     for (j = 0; j < 4; ++j) {
         in[3 + j] = st->q[j];
@@ -216,26 +233,15 @@ int armposture_c2_step(armposture_c2_state *st, const double *wrist, double dt,
     row = out + 17 * best;
     used = n;
     if (best >= n_local) {
-        double *local = phi + used, *lrows = out + 17 * used;
-        for (i = 0; i < n_local; ++i) local[i] = best_phi + offsets[i];
-        if (armposture_c2_many(n_local, in, local, p, lrows)) return 2;
-        k = ap_argmin(lrows, n_local, 17);
-        if (lrows[17 * k] < row[0]) {
-            best_phi = local[k];
-            row = lrows + 17 * k;
-        }
+        if (ap_refine(in, p, best_phi, offsets, n_local, phi + used, out + 17 * used,
+                      &best_phi, &row) < 0) return 2;
         used += n_local;
     }
     {
         double *fine = phi + used, *frows = out + 17 * used;
-        int kf;
-        for (i = 0; i < n_fine; ++i) fine[i] = best_phi + fine_offsets[i];
-        if (armposture_c2_many(n_fine, in, fine, p, frows)) return 2;
-        kf = ap_argmin(frows, n_fine, 17);
-        if (frows[17 * kf] < row[0]) {
-            best_phi = fine[kf];
-            row = frows + 17 * kf;
-        }
+        const int kf = ap_refine(in, p, best_phi, fine_offsets, n_fine, fine, frows,
+                                 &best_phi, &row);
+        if (kf < 0) return 2;
         used += n_fine;
         /* the vertex of the parabola through the fine grid's best and its neighbours
            (_parabola_vertex, not periodic) */
