@@ -62,6 +62,40 @@ details.table { margin: 0.3em 0; }
 
 _MAX_TABLE_ROWS = 10
 
+#: What a table cell shows for a value that is not defined (NaN in a CSV or JSON file).
+NOT_DEFINED = "n/a"
+_NOT_DEFINED_NOTE = (
+    "<p class='meta'>n/a: not defined for this row (the file holds no number there), "
+    "for example a plane of a motion that has none or a row with no paper value.</p>"
+)
+
+
+def _is_nan_text(cell: str) -> bool:
+    """True for a CSV cell that spells a NaN (``nan``, ``NaN``, ``-nan``)."""
+    return cell.strip().lower() in ("nan", "-nan", "+nan")
+
+
+def _cell_text(cell: str) -> str:
+    """A CSV cell as shown: :data:`NOT_DEFINED` for a NaN, else the cell."""
+    return NOT_DEFINED if _is_nan_text(cell) else cell
+
+
+def _without_nan(value: Any) -> tuple[Any, bool]:
+    """``value`` with every float NaN replaced by None, and whether there was one."""
+    if isinstance(value, float) and math.isnan(value):
+        return None, True
+    if isinstance(value, dict):
+        found = False
+        out: dict[Any, Any] = {}
+        for key, item in value.items():
+            out[key], hit = _without_nan(item)
+            found = found or hit
+        return out, found
+    if isinstance(value, list):
+        pairs = [_without_nan(item) for item in value]
+        return [item for item, _ in pairs], any(hit for _, hit in pairs)
+    return value, False
+
 
 def format_value(value: Any) -> str:
     """A number (4 significant digits) or text, for a table cell."""
@@ -70,8 +104,10 @@ def format_value(value: Any) -> str:
     if isinstance(value, int):
         return str(value)
     if isinstance(value, float):
+        if math.isnan(value):
+            return NOT_DEFINED
         if not math.isfinite(value):
-            return str(value)
+            return "infinite" if value > 0 else "-infinite"
         return f"{value:.4g}"
     return str(value)
 
@@ -170,13 +206,16 @@ def _figure_html(root: Path, rel: Any, caption: str) -> str:
 
 def _json_preview(path: Path, rel: Path) -> str:
     try:
-        text = json.dumps(json.loads(path.read_text(encoding="utf-8")), indent=1)
+        data, had_nan = _without_nan(json.loads(path.read_text(encoding="utf-8")))
+        text = json.dumps(data, indent=1)
     except (OSError, ValueError) as exc:
         return f"<p>{_esc(rel)} cannot be read: {_esc(exc)}</p>"
     lines = text.splitlines()
     more = f"\n... {len(lines) - 40} more lines" if len(lines) > 40 else ""
     shown = _esc("\n".join(lines[:40]) + more)
-    return f"<pre>{shown}</pre>"
+    note = ("<p class='meta'>null: not defined (the file holds no number there).</p>"
+            if had_nan else "")
+    return f"<pre>{shown}</pre>{note}"
 
 
 def _table_preview(root: Path, rel: Path) -> str:
@@ -199,12 +238,14 @@ def _table_preview(root: Path, rel: Path) -> str:
                 if len({r[i] if i < len(r) else "" for r in body}) == 1]
         if same and len(same) < len(head):
             constant = ("<p class='constant'>Every row: " + "; ".join(
-                f"{_esc(head[i])} = {_esc(body[0][i] if i < len(body[0]) else '')}"
+                f"{_esc(head[i])} = {_esc(_cell_text(body[0][i] if i < len(body[0]) else ''))}"
                 for i in same) + "</p>")
             keep = [i for i in range(len(head)) if i not in same]
             head = [head[i] for i in keep]
             body = [[r[i] if i < len(r) else "" for i in keep] for r in body]
-    shown = body[:_MAX_TABLE_ROWS]
+    shown = [[_cell_text(v) for v in r] for r in body[:_MAX_TABLE_ROWS]]
+    any_nan = any(NOT_DEFINED in r for r in shown) or f"= {NOT_DEFINED}" in constant
+    undefined = _NOT_DEFINED_NOTE if any_nan else ""
     more = (
         f"<p class='meta'>{len(body) - len(shown)} more rows in the CSV file.</p>"
         if len(body) > len(shown) else ""
@@ -213,7 +254,7 @@ def _table_preview(root: Path, rel: Path) -> str:
         constant + "<div class='scroll'><table><tr>" + "".join(f"<th>{_esc(h)}</th>" for h in head)
         + "</tr>"
         + "".join("<tr>" + "".join(f"<td>{_esc(v)}</td>" for v in r) + "</tr>" for r in shown)
-        + "</table></div>" + more
+        + "</table></div>" + undefined + more
     )
 
 

@@ -291,7 +291,7 @@ def _default_scenes(quick: bool) -> list[PostureScene]:
     still = PostureScene(
         title="Criterion I prediction for one wrist position (EXO-UL7 right arm)",
         postures={"criterion_1": np.asarray(arm.inverse(wrist, phi, limits="ignore"), float),
-                  "lowest elbow (phi = 0)": np.asarray(
+                  "lowest elbow (φ = 0)": np.asarray(
                       arm.inverse(wrist, 0.0, limits="ignore"), float)},
         target=mouth,
         caption=f"Criterion I swivel angle {np.degrees(phi):.1f} deg; the sector shows it, "

@@ -61,6 +61,20 @@ AXIS_LENGTH = 0.1
 #: Labels at the ends of the base-frame axes (x, y, z), and under them.
 AXIS_LABELS = ("x right", "y forward", "z up")
 AXIS_UNITS_LABEL = "axes: 10 cm"
+
+
+def join_sentences(*parts: str) -> str:
+    """Join caption parts into sentences.
+
+    Every part but the last that does not end in ``.``, ``!`` or ``?`` gets a full stop;
+    empty parts are dropped (``"the elbow follows Criterion I"`` and ``"Axes: ..."``
+    read ``"the elbow follows Criterion I. Axes: ..."``).
+    """
+    kept = [p.strip() for p in parts if p and p.strip()]
+    return " ".join(p if k == len(kept) - 1 or p.endswith((".", "!", "?")) else p + "."
+                    for k, p in enumerate(kept))
+
+
 #: What the scene's axes are (added to the caption of the offline page).
 AXES_NOTE = ("Axes: the base-frame directions, 10 cm each, drawn beside the arms; the "
              "origin is the shoulder centre.")
@@ -744,8 +758,7 @@ class ArmViewer:
         note = AXES_NOTE + (" φ: the swivel angle of each still posture." if any(
             n not in self._moving for n in self._postures) and len(self._frames) >= 3 else "")
         return render_static_html(self.recorder.packed_commands(), title=title,
-                                  legend=self.legend(), caption=" ".join(
-                                      t for t in (caption.strip(), note) if t))
+                                  legend=self.legend(), caption=join_sentences(caption, note))
 
     def save_html(self, path, **kwargs):
         """Write :meth:`static_html` to ``path`` atomically; returns the path."""

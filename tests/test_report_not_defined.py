@@ -1,0 +1,72 @@
+"""The report never shows a bare NaN to the reader: a value that is not defined (NaN in
+a study's CSV or JSON file, or in a metric) reads "n/a" with a line saying what it means.
+
+Found by a reviewer on the quick report: the reaching table of the combined estimator
+(no paper bounds) and the drawing tables of Figs 10-11 (motions with no plane) showed
+"nan" cells.
+"""
+
+from __future__ import annotations
+
+import html as html_lib
+import json
+import re
+from pathlib import Path
+
+from armposture.report import Section
+from armposture.report.html import NOT_DEFINED, format_value, render_report
+from armposture.report.reproduce import StudyOutcome
+
+NAN_WORD = re.compile(r"\b[-+]?nan\b", re.I)
+
+
+def _visible(page: str) -> str:
+    page = re.sub(r"<(style|script)\b.*?</\1>", " ", page, flags=re.S)
+    return " ".join(html_lib.unescape(re.sub(r"<[^>]+>", " ", page)).split())
+
+
+def _render(tmp_path: Path, metrics: dict[str, float]) -> str:
+    (tmp_path / "demo").mkdir()
+    (tmp_path / "demo" / "bounds.csv").write_text(
+        "estimator,median_deg,bound_deg\none,1.5,5.0\ncombined,2.5,nan\n", encoding="utf-8")
+    (tmp_path / "demo" / "same.csv").write_text(
+        "estimator,bound_deg\none,NaN\ntwo,NaN\n", encoding="utf-8")
+    (tmp_path / "demo" / "summary.json").write_text(
+        json.dumps({"median_deg": 1.5, "plane": {"azimuth_deg": float("nan")}}),
+        encoding="utf-8")
+    section = Section("demo", "Demo", "simulated", metrics=metrics, tables={
+        "bounds per estimator": Path("demo/bounds.csv"),
+        "a column not defined": Path("demo/same.csv"),
+        "summary (JSON)": Path("demo/summary.json")})
+    return render_report([StudyOutcome("demo", "ok", 1.0, section=section)], {"quick": True},
+                         root=tmp_path)
+
+
+def test_format_value_names_undefined_and_infinite_values():
+    assert format_value(float("nan")) == NOT_DEFINED == "n/a"
+    assert format_value(float("inf")) == "infinite"
+    assert format_value(float("-inf")) == "-infinite"
+    assert format_value(0.123456) == "0.1235"
+
+
+def test_no_nan_reaches_the_reader(tmp_path):
+    page = _render(tmp_path, {"median_deg": 1.5, "azimuth_deg": float("nan")})
+    text = _visible(page)
+    assert NAN_WORD.search(text) is None, NAN_WORD.search(text)
+    # the CSV cell, the constant column and the metric all read n/a ...
+    assert "combined 2.5 n/a" in text
+    assert "bound_deg = n/a" in text
+    assert "azimuth_deg n/a" in text
+    # ... and the reader is told what n/a means; JSON shows null with its meaning
+    assert text.count("n/a: not defined for this row") == 2
+    assert '"azimuth_deg": null' in text
+    assert "null: not defined (the file holds no number there)" in text
+
+
+def test_tables_without_nan_carry_no_note(tmp_path):
+    (tmp_path / "demo").mkdir()
+    (tmp_path / "demo" / "t.csv").write_text("a,b\n1,2\n3,4\n", encoding="utf-8")
+    section = Section("demo", "Demo", "simulated", tables={"t": Path("demo/t.csv")})
+    page = render_report([StudyOutcome("demo", "ok", 1.0, section=section)], {"quick": True},
+                         root=tmp_path)
+    assert "not defined" not in _visible(page)
