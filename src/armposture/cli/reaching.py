@@ -73,7 +73,9 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
              "(default: the file's own, e.g. POINT:UNITS of a C3D or a '# units: mm' line)")
     units.remedy_for = {"or pass units='mm' / units='m'": "or give --units mm or --units m",  # type: ignore[attr-defined]
                         "pass units='mm' or units='m'": "give --units mm or --units m",
-                        "pass units='mm' or 'm'": "give --units mm or --units m"}
+                        "pass units='mm' or 'm'": "give --units mm or --units m",
+                        "pass units='mm' (the file's unit)": "give --units mm",
+                        "pass units='m' (the file's unit)": "give --units m"}
     frame_rate = p.add_argument(
         "--frame-rate", type=float, default=None, metavar="HZ",
         help="CSV recordings: the sampling rate [Hz], for a file without a time column (or "

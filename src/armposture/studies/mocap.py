@@ -24,8 +24,8 @@ from ..mocap.recording import Recording
 from ..mocap.segments import segment_lengths
 from ._output import pyplot, save_figure, write_csv, write_json
 
-__all__ = ["RECORDING_READERS", "read_recording", "write_analysis", "plot_analysis",
-           "analyse_recording_file"]
+__all__ = ["RECORDING_READERS", "PLAUSIBLE_SEGMENT_M", "read_recording", "write_analysis",
+           "plot_analysis", "analyse_recording_file", "check_segment_units"]
 
 #: File suffix to the reader of :mod:`armposture.mocap` (module, function).
 RECORDING_READERS: dict[str, tuple[str, str]] = {
@@ -132,5 +132,45 @@ def analyse_recording_file(path: str | os.PathLike[str], out_dir: str | os.PathL
                   if static is not None else None)
     result = analyse_recording(rec, preset, criterion_two=criterion_two,
                                max_frames=200 if quick else None, static=static_rec, **options)
+    check_segment_units(result, path)
     write_analysis(result, out_dir)
     return result
+
+
+#: Plausible mean human segment lengths [m] (upper arm and forearm, shoulder to elbow
+#: and elbow to wrist centre), the range the arm models accept.
+PLAUSIBLE_SEGMENT_M = (0.1, 0.6)
+
+
+def check_segment_units(analysis: RecordingAnalysis, path: str | os.PathLike[str]) -> None:
+    """Refuse an analysis whose mean segment lengths no human arm has.
+
+    A recording in millimetres read as metres (or the reverse) gives an upper arm of
+    about 280 m (or 0.3 mm); every angle is then computed on that arm, Criterion I's
+    mouth target is anthropometric (in metres) and its errors mean nothing.
+
+    Args:
+        analysis: the result of :func:`~armposture.mocap.analysis.analyse_recording`.
+        path: the recording, for the message.
+
+    Raises:
+        InputError: a mean segment length outside :data:`PLAUSIBLE_SEGMENT_M`, with a
+            hint at the unit when it is 1000 times too long or too short.
+    """
+    low, high = PLAUSIBLE_SEGMENT_M
+    for name, seg in analysis.segments.items():
+        mean = float(seg.mean)
+        if not math.isfinite(mean) or low <= mean <= high:
+            continue
+        if low * 1e3 <= mean <= high * 1e3:
+            hint = (" The positions look like millimetres read as metres: pass "
+                    "units='mm' (the file's unit).")
+        elif low * 1e-3 <= mean <= high * 1e-3:
+            hint = (" The positions look like metres read as millimetres: pass "
+                    "units='m' (the file's unit).")
+        else:
+            hint = " Check the file's length unit and the marker map."
+        raise InputError(
+            f"{Path(path).name}: mean {name.replace('_', ' ')} length {mean:.4g} m is "
+            f"outside the range of human arms [{low}, {high}] m; no output written."
+            + hint, argument="units")
