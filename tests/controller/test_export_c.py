@@ -210,6 +210,40 @@ int main(void) {
 """
 
 
+def _reach(side: str = "right"):
+    """A 0.6 s minimum-jerk reach sampled at 100 Hz: (t, wrist [m]), mirrored for the left."""
+    t = np.arange(0.0, 0.605, 0.01)
+    s = t / 0.6
+    a, b = np.array([0.15, 0.25, -0.25]), np.array([-0.05, 0.40, 0.05])
+    if side == "left":
+        a, b = a * [-1, 1, 1], b * [-1, 1, 1]
+    return t, a + (10 * s**3 - 15 * s**4 + 6 * s**5)[:, None] * (b - a)
+
+
+def _step_c2_along(exe: Path, ref, t) -> np.ndarray:
+    """Run the C2_DRIVER program from the first row of ``ref`` along its wrists."""
+    first = [ref.swivel[0], 0.0, *ref.q[0, :4], *ref.qd[0], *ref.torque[0]]
+    lines = [" ".join(repr(float(v)) for v in first)]
+    lines += [" ".join(repr(float(v)) for v in (*ref.wrist[k], t[k] - t[k - 1]))
+              for k in range(1, len(t))]
+    out = subprocess.run([str(exe)], input="\n".join(lines), capture_output=True, text=True,
+                         check=True).stdout.splitlines()
+    return np.array([[float(v) for v in line.split()] for line in out])
+
+
+def _assert_rows_follow(rows: np.ndarray, ref, n: int) -> None:
+    """The C rows (code, swivel, cost, q, qd, qdd, tau) against criterion_two's rows 1.."""
+    assert rows.shape == (n - 1, 19)
+    assert np.all(rows[:, 0] == 0)
+    np.testing.assert_allclose(rows[:, 1], ref.swivel[1:], rtol=0, atol=1e-10)
+    np.testing.assert_allclose(rows[:, 2], ref.work, rtol=1e-9, atol=1e-12)
+    dq = np.remainder(rows[:, 3:7] - ref.q[1:, :4] + np.pi, 2 * np.pi) - np.pi
+    assert np.max(np.abs(dq)) <= 1e-10
+    np.testing.assert_allclose(rows[:, 7:11], ref.qd[1:], rtol=1e-8, atol=1e-8)
+    np.testing.assert_allclose(rows[:, 11:15], ref.qdd[1:], rtol=1e-6, atol=1e-6)
+    np.testing.assert_allclose(rows[:, 15:19], ref.torque[1:], rtol=1e-8, atol=1e-8)
+
+
 def test_criterion_two_step_in_c_follows_the_numpy_criterion_two(tmp_path, monkeypatch):
     """The exported Criterion II step (state in the caller's struct), stepped along a
     reach from the first sample's state, against criterion_two on its NumPy path
@@ -224,25 +258,137 @@ def test_criterion_two_step_in_c_follows_the_numpy_criterion_two(tmp_path, monke
                     str(tmp_path / "armposture_c2.c"), "-lm"], check=True,
                    capture_output=True, text=True)
     arm = armposture.load_exo_ul7("right")
-    t = np.arange(0.0, 0.605, 0.01)
-    s = t / 0.6
-    a, b = np.array([0.15, 0.25, -0.25]), np.array([-0.05, 0.40, 0.05])
-    wrist = a + (10 * s**3 - 15 * s**4 + 6 * s**5)[:, None] * (b - a)
+    t, wrist = _reach()
     monkeypatch.setenv("ARMPOSTURE_NATIVE", "0")
     ref = criterion_two(arm, t, wrist, -0.3)
-    first = [ref.swivel[0], 0.0, *ref.q[0, :4], *ref.qd[0], *ref.torque[0]]
-    lines = [" ".join(repr(float(v)) for v in first)]
-    lines += [" ".join(repr(float(v)) for v in (*ref.wrist[k], t[k] - t[k - 1]))
-              for k in range(1, len(t))]
-    out = subprocess.run([str(exe)], input="\n".join(lines), capture_output=True, text=True,
-                         check=True).stdout.splitlines()
-    rows = np.array([[float(v) for v in line.split()] for line in out])
-    assert rows.shape == (len(t) - 1, 19)
-    assert np.all(rows[:, 0] == 0)
-    np.testing.assert_allclose(rows[:, 1], ref.swivel[1:], rtol=0, atol=1e-10)
-    np.testing.assert_allclose(rows[:, 2], ref.work, rtol=1e-9, atol=1e-12)
-    dq = np.remainder(rows[:, 3:7] - ref.q[1:, :4] + np.pi, 2 * np.pi) - np.pi
-    assert np.max(np.abs(dq)) <= 1e-10
-    np.testing.assert_allclose(rows[:, 7:11], ref.qd[1:], rtol=1e-8, atol=1e-8)
-    np.testing.assert_allclose(rows[:, 11:15], ref.qdd[1:], rtol=1e-6, atol=1e-6)
-    np.testing.assert_allclose(rows[:, 15:19], ref.torque[1:], rtol=1e-8, atol=1e-8)
+    _assert_rows_follow(_step_c2_along(exe, ref, t), ref, len(t))
+
+
+def test_cli_criterion_both_compiles_pedantic_and_the_step_follows_criterion_two(tmp_path):
+    """``armposture export-c --criterion both`` for a left arm of 60 kg and 1.62 m: the
+    four files, compiled into one program with -pedantic-errors (the two exports link
+    together), the Criterion II step stepped along a reach against criterion_two of
+    the same subject (its default path: the in-process compiled kernel, NumPy without
+    one); the subject's options reach the export (75 kg inertias would move the
+    torques)."""
+    from armposture.cli import main
+    from armposture.criteria import criterion_two
+
+    out = tmp_path / "fw"
+    assert main(["export-c", "-o", str(out), "--criterion", "both", "--side", "left",
+                 "--mass", "60", "--height", "1.62"]) == 0
+    assert sorted(p.name for p in out.iterdir() if not p.name.startswith(".")) == [
+        "armposture_c2.c", "armposture_c2.h", "armposture_swivel.c", "armposture_swivel.h"]
+    (out / "main.c").write_text(C2_DRIVER.replace(
+        '#include "armposture_c2.h"', '#include "armposture_c2.h"\n#include "armposture_swivel.h"'))
+    exe = out / "main"
+    subprocess.run([CC, "-O2", "-std=c99", "-pedantic-errors", "-o", str(exe),
+                    str(out / "main.c"), str(out / "armposture_c2.c"),
+                    str(out / "armposture_swivel.c"), "-lm"], check=True,
+                   capture_output=True, text=True)
+    arm = armposture.load_exo_ul7("left", body_mass=60.0, height=1.62)
+    t, wrist = _reach("left")
+    ref = criterion_two(arm, t, wrist, 0.3)
+    _assert_rows_follow(_step_c2_along(exe, ref, t), ref, len(t))
+
+
+@pytest.mark.parametrize("criterion, files", [
+    (None, ["armposture_swivel.c", "armposture_swivel.h"]),
+    ("one", ["armposture_swivel.c", "armposture_swivel.h"]),
+    ("two", ["armposture_c2.c", "armposture_c2.h"]),
+])
+def test_cli_criterion_chooses_the_files(tmp_path, capsys, criterion, files):
+    """The default is Criterion I alone (as before the option); each file is printed,
+    then the one summary line names the files."""
+    from armposture.cli import main
+
+    out = tmp_path / "fw"
+    extra = [] if criterion is None else ["--criterion", criterion]
+    assert main(["export-c", "-o", str(out), *extra]) == 0
+    assert sorted(p.name for p in out.iterdir() if not p.name.startswith(".")) == files
+    captured = capsys.readouterr()
+    assert sorted(Path(line).name for line in captured.out.splitlines()) == files
+    assert captured.err.strip().splitlines()[-1].startswith(
+        f"armposture export-c: {files[1].replace('.h', '.h, ')}{files[0]} for the right arm")
+
+
+def test_cli_criterion_two_is_compiled_like_criterion_one_and_the_same_as_the_library(tmp_path):
+    """The CLI's Criterion II files are those of export_criterion_two_c, byte for byte."""
+    from armposture.cli import main
+    from armposture.criteria.export_c2 import export_criterion_two_c
+
+    assert main(["export-c", "-o", str(tmp_path / "cli"), "--criterion", "two",
+                 "--mass", "82"]) == 0
+    lib = export_criterion_two_c(tmp_path / "lib", body_mass=82.0)
+    for path in lib:
+        assert (tmp_path / "cli" / path.name).read_bytes() == path.read_bytes()
+
+
+def test_cli_a_bad_criterion_is_named_by_its_flag(tmp_path, capsys):
+    from armposture.cli import main
+
+    with pytest.raises(SystemExit) as stop:
+        main(["export-c", "-o", str(tmp_path / "fw"), "--criterion", "combined"])
+    err = capsys.readouterr().err
+    assert stop.value.code == 2
+    assert "--criterion" in err and "'combined'" in err and "two" in err, err
+    assert not (tmp_path / "fw").exists()
+
+
+def test_cli_help_documents_the_criterion_two_step():
+    from armposture.cli import build_parser
+
+    sub = build_parser()._subparsers._group_actions[0].choices["export-c"]
+    text = " ".join(sub.format_help().split())
+    for needed in ("--criterion", "armposture_c2.h", "armposture_c2_update(", "dt",
+                   "armposture_c2_state", "0 ok (the state advanced)", "2 a degenerate wrist",
+                   "--criterion both"):
+        assert needed in text, needed
+
+
+def test_readme_criterion_two_example_compiles_and_follows_the_python_stepper(tmp_path):
+    """The README's C example of the Criterion II step (its state in the caller's
+    struct, started at Criterion I's posture with zero rates and torques), built from
+    ``export-c --criterion both`` with -pedantic-errors, against the library's
+    GreedyStepper on its NumPy path stepped from the same state along the same wrists."""
+    from armposture.cli import main
+    from armposture.criteria.config import load_criterion_two
+    from armposture.criteria.criterion_two import GreedyStepper
+
+    blocks = re.findall(r"```c\n(.*?)```", README.read_text(), flags=re.S)
+    example = [b for b in blocks if "armposture_c2_update" in b and "main" in b]
+    if not example:
+        pytest.fail("README.md has no C example calling armposture_c2_update")
+    source = example[0]
+    path = re.search(r"k <= (\d+);.*?wrist\[1\] = ([-\d.]+) \+ ([-\d.]+) \* s \* s \* "
+                     r"\(3\.0 - 2\.0 \* s\);.*?armposture_c2_update\(&state, wrist, ([\d.]+),",
+                     source, flags=re.S)
+    if path is None:
+        pytest.fail("the README's Criterion II example no longer moves the wrist as this "
+                    "test replays it (wrist[1] = a + b * s * s * (3.0 - 2.0 * s), dt)")
+    steps, start, distance, dt = int(path[1]), float(path[2]), float(path[3]), float(path[4])
+    out = tmp_path / "fw"
+    assert main(["export-c", "-o", str(out), "--criterion", "both"]) == 0
+    (tmp_path / "main.c").write_text(source)
+    exe = tmp_path / "main"
+    subprocess.run([CC, "-O2", "-std=c99", "-pedantic-errors", f"-I{out}", "-o", str(exe),
+                    str(tmp_path / "main.c"), str(out / "armposture_swivel.c"),
+                    str(out / "armposture_c2.c"), "-lm"], check=True,
+                   capture_output=True, text=True)
+    code, swivel = subprocess.run([str(exe)], capture_output=True, text=True,
+                                  check=True).stdout.split()
+    assert int(code) == 0
+    arm = armposture.load_exo_ul7("right")
+    wrist = np.array([float(v) for v in re.search(r"wrist\[3\]\s*=\s*\{([^}]*)\}",
+                                                  source).group(1).split(",")])
+    first, phi0, q0 = _python_estimate(arm, wrist, arm.shoulder + mouth_target(1.75))
+    assert first == 0
+    stepper = GreedyStepper(arm, load_criterion_two(), native=False)
+    phi, before, q, qd, tau = phi0, None, q0, np.zeros(4), np.zeros(len(stepper.sel))
+    for k in range(1, steps + 1):
+        s = k / steps
+        wrist[1] = start + distance * s * s * (3.0 - 2.0 * s)
+        got = stepper.step(wrist.copy(), phi, q, qd, tau, dt, k, before)
+        before, phi, q, qd, tau = phi, got[0], got[2], got[3], got[5]
+    assert abs(math.remainder(float(swivel) - phi, 2 * math.pi)) < 1e-6  # printed with %.6f
+    assert abs(phi - phi0) > 0.005  # the reach moves the angle (the test would see a stuck step)
