@@ -39,6 +39,7 @@ __all__ = [
     "name_rows",
     "output_folder",
     "progress",
+    "read_failure",
     "record_of",
     "seed",
     "stdin_to_file",
@@ -128,6 +129,28 @@ def folder(text: str) -> str:
             "'-' (standard input/output) cannot be a folder: this command reads or writes "
             "several files; give a folder name such as out/run1")
     return text
+
+
+def read_failure(shown: str, exc: OSError, what: str = "a CSV file") -> str:
+    """What to tell a user whose input file cannot be opened, without Python's errno text.
+
+    Args:
+        shown: the input as the message names it (its path, or ``standard input``).
+        exc: the error of ``open``.
+        what: what the command reads, for the fix (``"a CSV file"``).
+
+    Returns:
+        For example ``"data is a folder, not a file: give the path of a CSV file (or -
+        for standard input)."``
+    """
+    if isinstance(exc, IsADirectoryError):
+        return (f"{shown} is a folder, not a file: give the path of {what} (or - for "
+                "standard input).")
+    if isinstance(exc, FileNotFoundError):
+        return f"{shown} does not exist: check the path (or give - for standard input)."
+    if isinstance(exc, PermissionError):
+        return f"{shown} cannot be read: permission denied (check the file's permissions)."
+    return f"cannot read {shown}: {exc.strerror or exc}."
 
 
 def progress(message: str) -> None:

@@ -10,7 +10,7 @@ import argparse
 import sys
 from typing import TYPE_CHECKING, Any
 
-from ._common import add_arm_options, add_subcommand, at_data_row
+from ._common import add_arm_options, add_subcommand, at_data_row, read_failure
 
 if TYPE_CHECKING:
     from ..criteria import StreamSample, SwivelStream
@@ -138,7 +138,7 @@ def _read(path: str):
             frame = pd.read_csv(handle, engine="c", keep_default_na=False, na_values=[""],
                                 skipinitialspace=False, skip_blank_lines=False)
     except OSError as exc:
-        raise DataFileError(f"cannot read {shown}: {exc}") from None
+        raise DataFileError(read_failure(shown, exc)) from None
     except UnicodeDecodeError:
         raise not_text() from None
     except pd.errors.EmptyDataError:

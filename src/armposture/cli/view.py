@@ -21,7 +21,7 @@ import math
 import sys
 import time
 
-from ._common import add_arm_options, add_subcommand
+from ._common import add_arm_options, add_subcommand, read_failure
 
 DESCRIPTION = """\
 Show arm postures in a 3D viewer (meshcat in the browser, served on 127.0.0.1
@@ -120,7 +120,7 @@ def _read_csv(path: str, nq: int):
             with open(path, newline="", encoding="utf-8") as handle:
                 rows, lines = read(handle)
     except OSError as exc:
-        raise DataFileError(f"cannot read {shown}: {exc}") from exc
+        raise DataFileError(read_failure(shown, exc, "a CSV file of joint angles")) from exc
     if not rows:
         raise DataFileError(f"{shown} has no data rows (a header line, then one row per frame)")
     header = list(rows[0])
