@@ -284,3 +284,17 @@ def test_a_read_only_or_forbidden_place_is_a_clear_error(tmp_path, monkeypatch, 
     err = capsys.readouterr().err
     assert words in err and str(out) in err and "Traceback" not in err
     assert not out.exists()
+
+
+@pytest.mark.parametrize("name", ["", "  "])
+def test_an_empty_path_is_refused_not_taken_as_the_working_directory(tmp_path, monkeypatch,
+                                                                       name):
+    # Path("") is "."; export_c("") used to write armposture_swivel.c/.h into the working
+    # directory, and "  " made a folder named by two spaces.
+    from armposture.criteria import export_c
+    from armposture.exceptions import InputError
+
+    monkeypatch.chdir(tmp_path)
+    with pytest.raises(InputError, match="directory is an empty name"):
+        export_c(name)
+    assert list(tmp_path.iterdir()) == []

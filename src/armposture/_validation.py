@@ -441,6 +441,11 @@ def as_path(value: Any, name: str = "path") -> Path:
             f"{name} must be a path (str or pathlib.Path), got {type(value).__name__} "
             f"{_describe(value)}."
         )
+    if not os.fspath(value).strip():
+        # Path("") is the working directory: an empty name is a mistake, not a request to
+        # write there.
+        raise InputError(f"{name} is an empty name {_describe(value)}; pass the path of a "
+                         "file or folder (\".\" for the working directory).")
     return Path(value)
 
 
