@@ -142,7 +142,10 @@ def cli_message(exc: BaseException, parser: argparse.ArgumentParser | None = Non
     index = flat_index(exc)
     if index is not None:
         message = name_rows(message, index)
-    return message + unit_hint(exc)
+    hint = unit_hint(exc)
+    if hint and not message.rstrip().endswith((".", "!", "?")):
+        message = message.rstrip() + "."  # the hint is a sentence of its own
+    return message + hint
 
 
 def unit_hint(exc: BaseException) -> str:

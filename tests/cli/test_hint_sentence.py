@@ -1,0 +1,30 @@
+"""The unit hint is a sentence of its own: the message before it ends with a full stop
+(a reviewer saw "... drop --within-limits to draw it with a warning Hint: 70 rad ...")."""
+
+from __future__ import annotations
+
+from armposture.cli import cli_message, main
+from armposture.exceptions import JointLimitError
+
+from ._helpers import write_csv
+
+
+def test_the_message_before_a_hint_ends_with_a_full_stop():
+    exc = JointLimitError("joint4 = 160 rad outside its limits", value=160.0, lower=0.0,
+                          upper=2.4)
+    assert "outside its limits. Hint: " in cli_message(exc)
+    exc = JointLimitError("joint4 = 160 rad outside its limits.", value=160.0, lower=0.0,
+                          upper=2.4)
+    assert "outside its limits. Hint: " in cli_message(exc)  # no double full stop
+    # no hint, no full stop added
+    assert cli_message(JointLimitError("joint4 outside", value=2.6, lower=0.0,
+                                       upper=2.4)) == "joint4 outside"
+
+
+def test_view_within_limits_error_reads_as_sentences(tmp_path, capsys):
+    src = write_csv(tmp_path / "q.csv", [f"q{i}" for i in range(1, 8)],
+                    [[30, -20, 10, 70, 0, 0, 0]])  # degrees under the radian columns
+    assert main(["view", "--csv", str(src), "--within-limits",
+                 "--export", str(tmp_path / "v.html")]) == 2
+    err = capsys.readouterr().err
+    assert "draw it with a warning. Hint: 70 rad is 11.1 turns" in err, err
