@@ -28,3 +28,14 @@ def test_view_within_limits_error_reads_as_sentences(tmp_path, capsys):
                  "--export", str(tmp_path / "v.html")]) == 2
     err = capsys.readouterr().err
     assert "draw it with a warning. Hint: 70 rad is 11.1 turns" in err, err
+
+
+def test_swivel_help_states_the_defaults_of_the_repair_flags(capsys):
+    import pytest
+
+    with pytest.raises(SystemExit):
+        main(["swivel", "--help"])
+    text = " ".join(capsys.readouterr().out.split())
+    # the default is named as a default, not as if it were the error's name
+    assert "or raise, an error (default: nearest)" in text, text
+    assert "(column 'wrist_moved', counted on stderr) (default: raise)" in text, text

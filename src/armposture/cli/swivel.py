@@ -86,14 +86,16 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
     window.config_key = "filter.window_s"  # type: ignore[attr-defined]
     infeasible = p.add_argument(
         "--on-infeasible", choices=("nearest", "raise"), default="nearest",
-        help="a swivel angle with no posture inside the joint limits: the exact nearest "
-             "feasible angle (column 'moved', counted on stderr), or an error (nearest)")
+        help="a swivel angle with no posture inside the joint limits: nearest, the exact "
+             "nearest feasible angle (column 'moved', counted on stderr), or raise, an "
+             "error (default: nearest)")
     # the library's remedy for a posture outside the limits, on the command line
     infeasible.remedy_for = {  # type: ignore[attr-defined]
         "pass limits='ignore'": "give --on-infeasible nearest (the nearest feasible angle)"}
     p.add_argument("--on-unreachable", choices=("raise", "nearest"), default="raise",
-                   help="a wrist out of reach: an error, or the nearest reachable wrist "
-                        "(column 'wrist_moved', counted on stderr) (raise)")
+                   help="a wrist out of reach: raise, an error, or nearest, the nearest "
+                        "reachable wrist (column 'wrist_moved', counted on stderr) "
+                        "(default: raise)")
     p.set_defaults(func=run)
 
 
