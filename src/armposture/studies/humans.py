@@ -180,6 +180,7 @@ def table_markdown(summary: dict[str, Any], key: str = "rms_deg") -> str:
     tasks = [t for t in ("forward", "across", "drink", "comb", "all") if t in by_task]
     head = "| estimator | " + " | ".join(tasks) + " |"
     lines = [head, "|---" * (len(tasks) + 1) + "|"]
+    unfitted = False
     for k in bm.ESTIMATORS:
         cells = []
         for t in tasks:
@@ -190,6 +191,12 @@ def table_markdown(summary: dict[str, Any], key: str = "rms_deg") -> str:
                 sd = f" ({s['sd']:.1f})" if s["sd"] is not None else ""
                 cells.append(f"{s['mean']:.1f}{sd}")
         lines.append(f"| {LABELS[k]} | " + " | ".join(cells) + " |")
+        unfitted = unfitted or (k in bm.FITTED and bool(cells) and set(cells) == {"n/a"})
+    if unfitted:
+        lines.append("")
+        lines.append("n/a (LOSO rows): a leave-one-subject-out estimator is fitted on the other "
+                     "subjects and scored on the one left out, so it needs at least 2 "
+                     "subjects with processed trials.")
     return "\n".join(lines)
 
 
