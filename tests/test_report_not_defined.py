@@ -70,3 +70,16 @@ def test_tables_without_nan_carry_no_note(tmp_path):
     page = render_report([StudyOutcome("demo", "ok", 1.0, section=section)], {"quick": True},
                          root=tmp_path)
     assert "not defined" not in _visible(page)
+
+
+def test_a_statement_row_says_why_its_difference_is_empty(tmp_path):
+    from armposture.report import Comparison
+    from armposture.report.html import STATEMENT_DIFFERENCE
+
+    section = Section("demo", "Demo", "simulated", comparisons=[
+        Comparison("symmetry", 0.26, "approximately symmetric", "deg", "", "004 Fig 9"),
+        Comparison("error", 0.4, "< 5", "deg", "", "004 Fig 12")])
+    text = _visible(render_report([StudyOutcome("demo", "ok", 1.0, section=section)],
+                                  {"quick": True}, root=tmp_path))
+    assert text.count(STATEMENT_DIFFERENCE) == 1
+    assert "inside: 4.6 below the bound" in text

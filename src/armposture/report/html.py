@@ -62,6 +62,9 @@ details.table { margin: 0.3em 0; }
 
 _MAX_TABLE_ROWS = 10
 
+#: The difference cell of a row whose paper value is a statement, not a number.
+STATEMENT_DIFFERENCE = "none to compute: the paper states it in words"
+
 #: What a table cell shows for a value that is not defined (NaN in a CSV or JSON file).
 NOT_DEFINED = "n/a"
 _NOT_DEFINED_NOTE = (
@@ -150,6 +153,8 @@ def _comparisons_table(section) -> str:
         diff, verdict = compare(c.ours, c.paper)
         if has_paper_value(c.paper) and not diff:
             diff = "not comparable as numbers"
+        elif not diff and str(c.paper).strip():
+            diff = STATEMENT_DIFFERENCE
         noisy = _spread_html(c)
         why = c.note or ("not explained yet" if verdict in ("differs", "not reproduced") else "")
         verdict_html = (f'<br><span class="verdict-{verdict.replace(" ", "-")}">'
