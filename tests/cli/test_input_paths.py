@@ -46,3 +46,26 @@ def test_an_unreadable_input_file(tmp_path, capsys):
     locked.chmod(0)
     err = error_of(capsys, ["swivel", str(locked), "-o", str(tmp_path / "o.csv")])
     assert "permission denied" in err
+
+
+@pytest.mark.parametrize("header, hint", [
+    ("time;wrist_x;wrist_y;wrist_z", "separated by semicolons: save the file with commas"),
+    ("time\twrist_x\twrist_y\twrist_z", "separated by tabs"),
+    ("Time,Wrist_X,wrist_y,wrist_z", "rename Time -> time, Wrist_X -> wrist_x."),
+    ("time,wrist x,wrist_y,wrist_z", "rename wrist x -> wrist_x."),
+])
+def test_a_header_mistake_gets_a_hint(tmp_path, capsys, header, hint):
+    sep = ";" if ";" in header else "\t" if "\t" in header else ","
+    src = tmp_path / "in.csv"
+    src.write_text(header + "\n" + sep.join(["0", "0.1", "0.3", "-0.2"]) + "\n",
+                   encoding="utf-8")
+    err = error_of(capsys, ["swivel", str(src), "-o", str(tmp_path / "o.csv")])
+    assert "missing column(s)" in err and hint in err, err
+
+
+def test_a_plainly_missing_column_gets_no_hint(tmp_path, capsys):
+    src = tmp_path / "in.csv"
+    src.write_text("time,wrist_x,wrist_y\n0,0.1,0.3\n", encoding="utf-8")
+    err = error_of(capsys, ["swivel", str(src), "-o", str(tmp_path / "o.csv")])
+    assert err.rstrip().endswith("missing column(s) wrist_z; the header is "
+                                 "time,wrist_x,wrist_y."), err

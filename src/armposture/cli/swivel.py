@@ -99,6 +99,20 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
     p.set_defaults(func=run)
 
 
+def _header_hint(header: list[str], needed: list[str]) -> str:
+    """A hint for the usual header mistakes: another separator, capital letters, spaces."""
+    if len(header) == 1:
+        for sep, name in ((";", "semicolons"), ("\t", "tabs"), ("|", "bars")):
+            if sep in header[0]:
+                return (f" The values seem separated by {name}: save the file with commas "
+                        "(CSV, comma-separated).")
+    lowered = {h.lower().replace(" ", "_"): h for h in header}
+    near = [f"{lowered[c]} -> {c}" for c in needed if c not in header and c in lowered]
+    if near:
+        return " Column names are exact (lower case, no spaces): rename " + ", ".join(near) + "."
+    return ""
+
+
 def _read(path: str):
     """The columns of the input CSV (pandas' C parser), checked.
 
@@ -162,7 +176,7 @@ def _read(path: str):
     missing = [c for c in needed if c not in header]
     if missing:
         raise DataFileError(f"{shown}: missing column(s) {', '.join(missing)}; the header is "
-                            f"{','.join(header)}.")
+                            f"{','.join(header)}." + _header_hint(header, needed))
     cols = {}
     for j, name in enumerate(header):
         col = frame.iloc[:, j]
