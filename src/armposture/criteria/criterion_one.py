@@ -49,11 +49,11 @@ from typing import TYPE_CHECKING, Any, NamedTuple
 import numpy as np
 
 from .._validation import as_broadcast_vectors, as_float, as_vectors
-from ..exceptions import InputError, SingularConfigurationError, UnreachableError
+from ..exceptions import InputError, ShapeError, SingularConfigurationError, UnreachableError
 from ..kinematics.manipulability import (
     frame_jacobian_and_position,
-    frame_position_jacobian,
     manipulability,
+    position_jacobian_kernel,
 )
 from ..kinematics.reach import check_reach, first_index
 from ..kinematics.swivel import (
@@ -255,8 +255,16 @@ def criterion_one_scalar(
         SingularConfigurationError, UnreachableError, InputError: as
             :func:`criterion_one`.
     """
-    sx, sy, sz = shoulder
-    wx, wy, wz = wrist
+    try:  # the hot path: three 3-sequences of finite floats, checked by one sum
+        sx, sy, sz = shoulder
+        wx, wy, wz = wrist
+        tx, ty, tz = target
+        total = sx + sy + sz + wx + wy + wz + tx + ty + tz
+        plain = isinstance(total, float) and math.isfinite(total)  # not complex, not text
+    except (TypeError, ValueError):
+        plain = False
+    if not plain:  # the specific error, or (a sum that overflowed) the checked floats
+        sx, sy, sz, wx, wy, wz, tx, ty, tz = _scalar_points(shoulder, wrist, target)
     scale = max(abs(wx - sx), abs(wy - sy), abs(wz - sz), 1e-3)
     try:
         f = frame_kernel(SCALAR, sx, sy, sz, wx, wy, wz, reference[0], reference[1],
@@ -268,7 +276,7 @@ def criterion_one_scalar(
         criterion_one(shoulder, wrist, target, reference, elbow=elbow)
     if upper_arm_length is not None or forearm_length is not None:
         _check_reach(f.d, upper_arm_length, forearm_length)
-    wm = (wx, wy, wz, target[0], target[1], target[2])
+    wm = (wx, wy, wz, tx, ty, tz)
     cf = closed_form_kernel(SCALAR, f, *wm, sign=-1.0 if elbow == "toward_target" else 1.0)
     if not math.hypot(cf.fu, cf.fv) > TARGET_TOLERANCE * scale:
         _check_target(np.asarray(cf.fu), np.asarray(cf.fv), np.asarray(cf.gx),
@@ -279,6 +287,19 @@ def criterion_one_scalar(
     if _mirror(f, cf.gx, cf.gy, cf.gz, upper_arm_length, forearm_length):
         return float(closed_form_kernel(SCALAR, f, *wm, sign=-1.0).phi)
     return float(cf.phi)
+
+
+def _scalar_points(shoulder: Any, wrist: Any, target: Any) -> tuple[float, ...]:
+    """The nine coordinates of :func:`criterion_one_scalar`'s points, checked."""
+    out: list[float] = []
+    for value, name in ((shoulder, "shoulder"), (wrist, "wrist"), (target, "target")):
+        p = as_vectors(value, name)
+        if p.shape != (3,):
+            raise ShapeError(f"{name} must be one point of shape (3,) [m] (a 3-tuple of "
+                             f"floats), got shape {p.shape}; for batches call criterion_one.",
+                             argument=name)
+        out += (float(v) for v in p)
+    return tuple(out)
 
 
 def _check_reach(d, l1, l2) -> None:
@@ -472,7 +493,7 @@ def criterion_one_brute_force(
             )
         q7[:, :4] = q4
         for k in range(n_grid):
-            jac[k] = frame_position_jacobian(model, data, q7[k], fid)[:, :4]
+            jac[k] = position_jacobian_kernel(model, data, q7[k], fid)[:, :4]
         r = wi - s
         if jacobian == "shoulder_angular_velocity":
             jac[:, :, :3] = _skew(-r)

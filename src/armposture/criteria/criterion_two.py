@@ -50,8 +50,14 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from .._validation import as_float, as_vectors, check_instance
-from ..exceptions import InputError, JointLimitError, SingularConfigurationError, UnreachableError
+from .._validation import as_array, as_float, as_vectors, check_instance
+from ..exceptions import (
+    InputError,
+    JointLimitError,
+    ShapeError,
+    SingularConfigurationError,
+    UnreachableError,
+)
 from ..kinematics import wrap_angle, wrap_angle_closed_below
 from .config import CriterionTwoConfig, load_criterion_two
 from .filtering import SmoothedTrajectory, check_time, smooth_trajectory
@@ -82,10 +88,29 @@ def joint_work(torque_start: Any, torque_end: Any, delta_q: Any) -> np.ndarray:
     Returns:
         ``W_i`` [J], shape of the broadcast. With a zero crossing its sign is that
         of ``T_k+1`` and its magnitude the total area under ``|T|`` (eq 102).
+
+    Raises:
+        InputError, ShapeError, NonFiniteError: an argument that is not an array of
+            finite real numbers, or shapes that do not broadcast.
     """
-    t0 = np.asarray(torque_start, dtype=np.float64)
-    t1 = np.asarray(torque_end, dtype=np.float64)
-    dq = np.asarray(delta_q, dtype=np.float64)
+    return _joint_work(*_work_arrays(torque_start, torque_end, delta_q))
+
+
+def _work_arrays(torque_start: Any, torque_end: Any,
+                 delta_q: Any) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    arrays = (as_array(torque_start, "torque_start"), as_array(torque_end, "torque_end"),
+              as_array(delta_q, "delta_q"))
+    try:
+        np.broadcast_shapes(*(a.shape for a in arrays))
+    except ValueError:
+        raise ShapeError(
+            "torque_start, torque_end and delta_q must broadcast together, got shapes "
+            + ", ".join(str(a.shape) for a in arrays) + ".") from None
+    return arrays
+
+
+def _joint_work(t0: np.ndarray, t1: np.ndarray, dq: np.ndarray) -> np.ndarray:
+    """:func:`joint_work` of float64 arrays (the stepper's hot path: no checks)."""
     same = t0 * t1 >= 0.0
     w_same = 0.5 * (t0 + t1) * dq
     adq = np.abs(dq)
@@ -107,8 +132,16 @@ def step_work(torque_start: Any, torque_end: Any, delta_q: Any) -> np.ndarray:
 
     Returns:
         ``sum_i |W_i|`` [J], the broadcast shape without its last axis.
+
+    Raises:
+        InputError, ShapeError, NonFiniteError: as :func:`joint_work`.
     """
-    return np.sum(np.abs(joint_work(torque_start, torque_end, delta_q)), axis=-1)
+    return _step_work(*_work_arrays(torque_start, torque_end, delta_q))
+
+
+def _step_work(t0: np.ndarray, t1: np.ndarray, dq: np.ndarray) -> np.ndarray:
+    """:func:`step_work` of float64 arrays (NaN torques of failed candidates allowed)."""
+    return np.sum(np.abs(_joint_work(t0, t1, dq)), axis=-1)
 
 
 class LockedWristDynamics:
@@ -604,7 +637,7 @@ class GreedyStepper:
                 tau = np.where(ok[:, None], full[:, self.sel], 0.0)
             else:
                 tau[ok] = self.dynamics.torques(q[ok], qd[ok], qdd[ok])
-        cost = np.where(ok, step_work(tau_prev, tau, (q - q_prev)[:, self.sel]), np.inf)
+        cost = np.where(ok, _step_work(tau_prev, tau, (q - q_prev)[:, self.sel]), np.inf)
         return cost, q, qd, qdd, tau
 
     def _rows(self, context, start: int, swivels, args) -> np.ndarray:

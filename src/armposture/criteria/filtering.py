@@ -30,7 +30,7 @@ from typing import Any, NamedTuple
 
 import numpy as np
 
-from .._validation import as_array, as_vectors
+from .._validation import as_array, as_vectors, check_instance
 from ..exceptions import NonFiniteError, ShapeError, TrajectoryError
 from .config import CriterionTwoConfig, load_criterion_two
 
@@ -113,7 +113,10 @@ def smooth_trajectory(
             the filter needs.
         NonFiniteError: NaN gaps in the positions.
     """
-    config = config or load_criterion_two()
+    if config is None:
+        config = load_criterion_two()
+    else:
+        check_instance(config, "config", CriterionTwoConfig)
     p = as_vectors(position, "position", finite=False)
     if p.ndim != 2:
         raise ShapeError(f"position must have shape (frames, 3), got {p.shape}.")

@@ -7,6 +7,9 @@ from typing import Any
 
 import numpy as np
 
+from .._validation import as_array
+from ..exceptions import NonFiniteError
+
 __all__ = ["TWO_PI", "wrap_angle", "wrap_angle_closed_below", "angle_distance"]
 
 #: ``2 pi`` [rad].
@@ -21,14 +24,21 @@ def wrap_angle(x: Any) -> Any:
     in gives a float out, with the bits of the array formula).
 
     Args:
-        x: angles [rad], a float or an array of shape ``(...)``.
+        x: angles [rad], a float or an array of shape ``(...)``. NaN marks a missing
+            angle and stays NaN; an infinite angle has no wrap and is refused.
 
     Returns:
         The wrapped angles [rad], same shape (a float for a float).
+
+    Raises:
+        InputError, ShapeError: ``x`` is None, text, complex or not numeric.
+        NonFiniteError: ``x`` holds an infinity.
     """
-    if type(x) is float:
-        return -((-x + math.pi) % TWO_PI - math.pi)
-    return -((-np.asarray(x) + np.pi) % TWO_PI - np.pi)
+    if type(x) is float:  # the hot path: one comparison (an infinity gives NaN here)
+        r = -((-x + math.pi) % TWO_PI - math.pi)
+        if r == r or x != x:
+            return r
+    return -((-_angles(x, "x") + np.pi) % TWO_PI - np.pi)
 
 
 def wrap_angle_closed_below(x: Any) -> Any:
@@ -42,24 +52,63 @@ def wrap_angle_closed_below(x: Any) -> Any:
     :func:`wrap_angle`.
 
     Args:
-        x: angles [rad], a float or an array of shape ``(...)``.
+        x: angles [rad], a float or an array of shape ``(...)``; NaN stays NaN, an
+            infinity is refused (as for :func:`wrap_angle`).
 
     Returns:
         The wrapped angles [rad], same shape (a float for a float).
+
+    Raises:
+        InputError, ShapeError, NonFiniteError: as :func:`wrap_angle`.
     """
     if type(x) is float:
-        return (x + math.pi) % TWO_PI - math.pi
-    return (np.asarray(x) + np.pi) % TWO_PI - np.pi
+        r = (x + math.pi) % TWO_PI - math.pi
+        if r == r or x != x:
+            return r
+    return (_angles(x, "x") + np.pi) % TWO_PI - np.pi
 
 
 def angle_distance(a: Any, b: Any) -> Any:
     """Distance on the circle between angles ``a`` and ``b`` [rad], in ``[0, pi]``.
 
     Args:
-        a: angles [rad], a float or an array.
+        a: angles [rad], a float or an array (NaN: a missing angle, gives NaN).
         b: angles [rad], broadcast with ``a``.
 
     Returns:
         ``|wrap_angle(a - b)|`` [rad].
+
+    Raises:
+        InputError, ShapeError, NonFiniteError: as :func:`wrap_angle`, naming ``a``
+            or ``b``.
     """
-    return abs(wrap_angle(a - b))
+    if type(a) is float and type(b) is float:
+        r = -((-(a - b) + math.pi) % TWO_PI - math.pi)  # wrap_angle(a - b), inlined
+        if r == r:
+            return abs(r)
+    return abs(wrap_angle(_angles(a, "a") - _angles(b, "b")))
+
+
+_REAL_SCALARS = (np.floating, np.integer)
+
+
+def _angles(x: Any, name: str) -> Any:
+    """``x`` as a real array (or a float) without infinities; NaN passes through."""
+    if type(x) is float:  # an infinite float (a finite one takes the callers' fast path)
+        if math.isinf(x):
+            raise NonFiniteError(f"{name} must be a finite angle [rad] (or NaN for a missing "
+                                 f"one), got {x!r}.", argument=name)
+        return x
+    if isinstance(x, _REAL_SCALARS):  # a numpy scalar: no array round trip
+        if math.isinf(x):
+            raise NonFiniteError(f"{name} must be a finite angle [rad] (or NaN for a missing "
+                                 f"one), got {x!r}.", argument=name)
+        return x
+    if isinstance(x, np.ndarray) and x.dtype.kind in "fiu":
+        arr = x  # already real: no conversion (the batched paths)
+    else:
+        arr = as_array(x, name, finite=False)
+    if np.isinf(arr).any():
+        raise NonFiniteError(f"{name} holds an infinite angle; pass finite angles [rad] "
+                             "(NaN marks a missing one).", argument=name)
+    return arr

@@ -31,7 +31,7 @@ from typing import Any
 
 import numpy as np
 
-from .._validation import as_array, as_vectors
+from .._validation import as_array, as_choice, as_text, as_vectors
 from ..exceptions import (
     InputError,
     JointLimitError,
@@ -56,7 +56,7 @@ from .geometry import (
     as_hand_rotation,
     build_geometry,
 )
-from .reach import first_index, in_reach, unreachable
+from .reach import first_index, in_reach_kernel, unreachable
 from .swivel import (
     BATCH,
     DEFAULT_REFERENCE,
@@ -108,6 +108,20 @@ class Arm:
         side: str | None = None,
         locked_configuration: np.ndarray | None = None,
     ) -> None:
+        import pinocchio as pin
+
+        if not isinstance(model, pin.Model):
+            what = "None" if model is None else f"{type(model).__name__} {model!r:.40}"
+            raise InputError(f"model must be a pinocchio.Model (for example "
+                             f"pinocchio.buildModelFromUrdf(path)), got {what}.",
+                             argument="model")
+        for label, frame in (("shoulder_frame", shoulder_frame), ("elbow_frame", elbow_frame),
+                             ("wrist_frame", wrist_frame)):
+            as_text(frame, label)
+        if hand_frame is not None:
+            as_text(hand_frame, "hand_frame")
+        if side is not None:
+            as_choice(side, "side", ("right", "left"))
         self.side = side
         ref = unit_reference(reference)
         self.reference = np.array(ref)
@@ -345,7 +359,7 @@ class Arm:
             f, x, ca, acos_x = K.wrist_setup_tuple(SCALAR, ch, self._ref_t, wx, wy, wz)
         except ZeroDivisionError:
             return None
-        if not (in_reach(f.d, self._reach_lo, self._reach_hi)
+        if not (in_reach_kernel(f.d, self._reach_lo, self._reach_hi)
                 and f.u_norm > GEOMETRY_TOLERANCE):
             return None
         if not abs(x) <= 1.0 + 1e-9:
@@ -442,7 +456,7 @@ class Arm:
         x, un, d, stretch, lks, g2s, lkw, g2w = diag
         l1, l2 = self.upper_arm_length, self.forearm_length
         tol = GEOMETRY_TOLERANCE
-        if not in_reach(d, self._reach_lo, self._reach_hi):
+        if not in_reach_kernel(d, self._reach_lo, self._reach_hi):
             return False
         if not (abs(x) <= 1.0 + 1e-9 and d > tol * (l1 + l2) and un > tol):
             return False
@@ -459,7 +473,7 @@ class Arm:
         stretch, lks, g2s, lkw, g2w = (np.asarray(v, float) for v in diag[3:])
         l1, l2 = self.upper_arm_length, self.forearm_length
         tol = GEOMETRY_TOLERANCE
-        inside = in_reach(d, self._reach_lo, self._reach_hi) & (np.abs(x) <= 1.0 + 1e-9)
+        inside = in_reach_kernel(d, self._reach_lo, self._reach_hi) & (np.abs(x) <= 1.0 + 1e-9)
         if not np.all(inside):
             i = idx_of(~inside)
             d_i = float(d.reshape(-1)[int(np.argmax(~inside.reshape(-1)))])

@@ -21,11 +21,11 @@ from typing import Any
 
 import numpy as np
 
-from .._validation import as_array, as_vectors
+from .._validation import as_array, as_float, as_vectors
 from ..exceptions import ShapeError
 from . import _ik_kernel as K
 from .angles import angle_distance
-from .geometry import LIMIT_TOLERANCE, ArmKinematics
+from .geometry import LIMIT_TOLERANCE, ArmKinematics, check_arm
 from .swivel import BATCH, GEOMETRY_TOLERANCE, SCALAR
 
 __all__ = ["Fan"]
@@ -44,17 +44,24 @@ class Fan:
 
     Raises:
         UnreachableError, SingularConfigurationError: see :meth:`Arm.inverse_all`.
+        InputError, ShapeError, NonFiniteError: ``arm`` is not an arm, or a
+            malformed ``wrist``, ``q_reference`` or ``swivel_reference``.
     """
 
     def __init__(self, arm: ArmKinematics, wrist: Any, q_reference: Any,
                  swivel_reference: float | None = None) -> None:
+        check_arm(arm)
+        if swivel_reference is not None and not (type(swivel_reference) is float
+                                                 and math.isfinite(swivel_reference)):
+            swivel_reference = as_float(swivel_reference, "swivel_reference", unit="rad")
         w = as_vectors(wrist, "wrist")
         if w.shape != (3,):
             raise ShapeError(f"wrist must have shape (3,), got {w.shape}.", argument="wrist")
         q_ref = as_array(q_reference, "q_reference")
-        if q_ref.ndim != 1 or not 4 <= q_ref.size <= arm.nq:
+        if q_ref.ndim != 1 or q_ref.size not in (4, arm.nq):
             raise ShapeError(
-                f"q_reference must have shape (4,) to ({arm.nq},), got {q_ref.shape}.",
+                f"q_reference must have shape (4,) or ({arm.nq},) (a posture or its "
+                f"first four joints), got {q_ref.shape}.",
                 argument="q_reference")
         self.arm = arm
         g = arm.geometry

@@ -30,7 +30,7 @@ from typing import Any, NamedTuple
 
 import numpy as np
 
-from .._validation import as_vectors
+from .._validation import as_float, as_vectors
 from ..exceptions import (
     JointLimitError,
     ModelError,
@@ -40,7 +40,7 @@ from ..exceptions import (
 )
 from . import _ik_kernel as K
 from .angles import wrap_angle
-from .geometry import ArmKinematics, as_hand_rotation
+from .geometry import ArmKinematics, as_hand_rotation, check_arm
 from .swivel import SCALAR
 
 __all__ = [
@@ -271,6 +271,7 @@ def feasible_swivel(arm: ArmKinematics, wrist: Any, hand_rotation: Any = None) -
         >>> bool(feasible.contains(-0.5))
         True
     """
+    check_arm(arm)
     _check_structure(arm)
     w = as_vectors(wrist, "wrist")
     if w.shape != (3,):
@@ -301,6 +302,7 @@ def feasible_swivels(arm: ArmKinematics, wrists: Any,
         UnreachableError, SingularConfigurationError: the first bad wrist (``index``
             is its position in the flattened batch).
     """
+    check_arm(arm)
     _check_structure(arm)
     w = as_vectors(wrists, "wrists")
     h = as_hand_rotation(hand_rotation, arm.geometry.has_hand)
@@ -364,8 +366,10 @@ def nearest_feasible(arm: ArmKinematics, wrist: Any, swivel: float, previous: An
             (``index=()``, ``argument="wrist"``).
         UnreachableError, SingularConfigurationError: see
             :meth:`~armposture.kinematics.arm.Arm.inverse_all`.
+        InputError: ``arm`` is not an arm, ``swivel`` not one real number.
     """
-    phi = float(swivel)
+    check_arm(arm)
+    phi = swivel if type(swivel) is float else as_float(swivel, "swivel", unit="rad")
     try:
         q = arm.inverse(wrist, phi, hand_rotation, q_reference=previous)
         return FeasiblePosture(phi, q, False)

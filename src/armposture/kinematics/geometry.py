@@ -17,9 +17,9 @@ from typing import Any, Protocol
 import numpy as np
 
 from .._validation import as_array
-from ..exceptions import ModelError, RotationError, ShapeError
+from ..exceptions import InputError, ModelError, RotationError, ShapeError
 from . import _ik_kernel as K
-from .reach import first_index, in_reach, reach_bounds
+from .reach import first_index, in_reach_kernel, reach_bounds
 
 __all__ = [
     "ArmGeometry",
@@ -115,7 +115,7 @@ class ArmGeometry:
 
     def reachable(self, distance: Any) -> Any:
         """Whether wrist distances from the shoulder [m] are in reach (float or array)."""
-        return in_reach(distance, self.reach_lower, self.reach_upper)
+        return in_reach_kernel(distance, self.reach_lower, self.reach_upper)
 
     def within_limits(self, q: Any, tolerance: float = LIMIT_TOLERANCE) -> np.ndarray:
         """Whether joint angles ``(..., nq)`` [rad] are inside the limits, ``(...)``."""
@@ -324,6 +324,19 @@ class ArmKinematics(Protocol):
 
     def swivel(self, q: Any) -> np.ndarray:
         """Swivel angle of configurations (:meth:`~armposture.kinematics.arm.Arm.swivel`)."""
+
+
+def check_arm(arm: Any, name: str = "arm") -> None:
+    """Refuse anything but an arm (an object with an :class:`ArmGeometry`), cheaply.
+
+    Raises:
+        InputError: ``arm`` is None, text, a number or another object; the message
+            says how to build an arm.
+    """
+    if not isinstance(getattr(arm, "geometry", None), ArmGeometry):
+        what = "None" if arm is None else f"{type(arm).__name__} {arm!r:.40}"
+        raise InputError(f"{name} must be an Arm (armposture.load_exo_ul7(side) or "
+                         f"armposture.load_arm(...)), got {what}.", argument=name)
 
 
 def as_hand_rotation(hand_rotation: Any, has_hand: bool) -> np.ndarray | None:

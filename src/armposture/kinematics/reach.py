@@ -13,7 +13,8 @@ from typing import Any
 
 import numpy as np
 
-from ..exceptions import UnreachableError
+from .._validation import as_array, as_float
+from ..exceptions import NonFiniteError, UnreachableError
 
 __all__ = ["REACH_TOLERANCE", "reach_bounds", "in_reach", "check_reach", "first_index",
            "unreachable"]
@@ -29,16 +30,61 @@ def reach_bounds(upper_arm_length: float, forearm_length: float,
     Args:
         upper_arm_length: ``L1`` [m].
         forearm_length: ``L2`` [m].
-        tolerance: relative tolerance [-].
+        tolerance: relative tolerance [-], finite and >= 0.
+
+    Raises:
+        InputError, NonFiniteError: a length that is not a finite number > 0, or a
+            tolerance that is not a finite number >= 0.
     """
-    return (abs(upper_arm_length - forearm_length) * (1.0 - tolerance),
-            (upper_arm_length + forearm_length) * (1.0 + tolerance))
+    l1, l2, tol = _lengths(upper_arm_length, forearm_length, tolerance)
+    return _bounds(l1, l2, tol)
+
+
+def _lengths(upper_arm_length: Any, forearm_length: Any,
+             tolerance: Any) -> tuple[float, float, float]:
+    return (as_float(upper_arm_length, "upper_arm_length", low=0.0, low_open=True, unit="m"),
+            as_float(forearm_length, "forearm_length", low=0.0, low_open=True, unit="m"),
+            as_float(tolerance, "tolerance", low=0.0))
+
+
+def _bounds(l1: float, l2: float, tolerance: float) -> tuple[float, float]:
+    """:func:`reach_bounds` of checked numbers (the arm's construction)."""
+    return (abs(l1 - l2) * (1.0 - tolerance), (l1 + l2) * (1.0 + tolerance))
 
 
 def in_reach(distance: Any, lower: float, upper: float) -> Any:
     """Whether distances [m] (a float or an array ``(...)``) lie in ``[lower, upper]``.
 
-    NaN is not in reach. A float gives a bool, an array a boolean array.
+    NaN (a missing distance) is not in reach. A float gives a bool, an array a
+    boolean array.
+
+    Args:
+        distance: distances [m], a float or an array ``(...)``; NaN allowed.
+        lower: the shell's inner radius [m], one finite number.
+        upper: its outer radius [m], one finite number.
+
+    Raises:
+        InputError, ShapeError, NonFiniteError: ``distance`` not real numbers (or
+            infinite), or a bound that is not one finite number.
+    """
+    lo = as_float(lower, "lower", unit="m")
+    hi = as_float(upper, "upper", unit="m")
+    d = distance if type(distance) is float else as_array(distance, "distance", finite=False)
+    if np.isinf(d).any():
+        raise NonFiniteError("distance holds an infinite value; pass finite distances [m] "
+                             "(NaN marks a missing one).", argument="distance")
+    return in_reach_kernel(d, lo, hi)
+
+
+def in_reach_kernel(distance: Any, lower: float, upper: float) -> Any:
+    """:func:`in_reach` without checks, for callers whose bounds are checked floats.
+
+    The arm's hot path (one wrist at 1 kHz): no conversion, no validation.
+
+    Args:
+        distance: distances [m], a float or an array ``(...)``.
+        lower: inner radius [m], a checked float.
+        upper: outer radius [m], a checked float.
     """
     if type(distance) is float:
         return lower <= distance <= upper
@@ -70,9 +116,15 @@ def check_reach(distance: Any, upper_arm_length: float, forearm_length: float, *
     Raises:
         UnreachableError: with ``index``, ``value`` (the distance [m]), ``lower`` and
             ``upper`` (the shell without tolerance, [m]).
+        InputError, ShapeError, NonFiniteError: a malformed argument (a NaN distance
+            is out of reach).
     """
-    lo, hi = reach_bounds(upper_arm_length, forearm_length, tolerance)
-    ok = in_reach(distance, lo, hi)
+    upper_arm_length, forearm_length, tolerance = _lengths(upper_arm_length, forearm_length,
+                                                           tolerance)
+    if type(distance) is not float:
+        distance = as_array(distance, "distance", finite=False)
+    lo, hi = _bounds(upper_arm_length, forearm_length, tolerance)
+    ok = in_reach_kernel(distance, lo, hi)
     if np.all(ok):
         return
     d = np.asarray(distance, dtype=float)

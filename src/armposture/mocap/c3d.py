@@ -435,6 +435,8 @@ def read_c3d(
     if units is not None:
         scale_to_metres(units)  # an unknown unit argument is the caller's error
     axes = as_text(axes, "axes")
+    if path.is_dir():
+        raise DataFileError(f"C3D file {path} is a folder; pass the path of a .c3d file in it.")
     if not path.is_file():
         raise DataFileError(f"C3D file not found: {path}")
     if path.stat().st_size == 0:

@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .._validation import as_array, as_int
+from .._validation import as_array, as_int, check_instance
 from ..exceptions import InputError, NonFiniteError, ShapeError
 from .recording import Recording
 
@@ -153,7 +153,12 @@ def find_gaps(values: np.ndarray) -> list[Gap]:
 
 
 def gap_report(recording: Recording) -> GapReport:
-    """Report the gaps of every marker (no filling)."""
+    """Report the gaps of every marker (no filling).
+
+    Raises:
+        InputError: ``recording`` is not a :class:`~armposture.mocap.Recording`.
+    """
+    check_instance(recording, "recording", Recording)
     n = recording.n_frames
     return GapReport(
         {m: MarkerGaps(m, n, tuple(find_gaps(v))) for m, v in recording.markers.items()},

@@ -16,7 +16,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .._validation import as_array, as_float, as_text
+from .._validation import as_array, as_flag, as_float, as_text
 from ..exceptions import InputError, MarkerError, NonFiniteError, ShapeError
 
 __all__ = ["Recording", "MarkerSet", "UNIT_SCALE_TO_METRES", "scale_to_metres"]
@@ -79,6 +79,8 @@ class MarkerSet(Mapping[str, np.ndarray]):
             raise InputError(
                 f"markers must be a mapping name -> (frames, 3) array, got {type(markers).__name__}"
             )
+        source = as_text(source, "source")
+        copy = as_flag(copy, "copy")
         self._data: dict[str, np.ndarray] = {}
         frames = None
         for name, value in markers.items():

@@ -12,7 +12,7 @@ from dataclasses import asdict, dataclass
 
 import numpy as np
 
-from .._validation import as_vectors
+from .._validation import as_text, as_vectors
 from ..exceptions import DegenerateFitError, NonFiniteError, ShapeError
 
 __all__ = [
@@ -90,7 +90,9 @@ def segment_length_stats(name: str, proximal: np.ndarray, distal: np.ndarray) ->
 
     Raises:
         DegenerateFitError: fewer than two frames with both ends seen.
+        InputError: ``name`` is not text.
     """
+    name = as_text(name, "name")
     lengths = segment_lengths(proximal, distal)
     ok = np.isfinite(lengths)
     if ok.sum() < 2:

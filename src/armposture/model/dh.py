@@ -49,8 +49,8 @@ from typing import NamedTuple
 
 import numpy as np
 
-from .._validation import as_float
-from ..exceptions import InputError
+from .._validation import as_array, as_float, as_vectors, check_instance
+from ..exceptions import InputError, ShapeError
 
 __all__ = [
     "SIDES",
@@ -219,7 +219,17 @@ def modified_dh_transform(alpha: float, a: float, theta: float, d: float) -> np.
         a: a_{i-1} [m].
         theta: full joint angle theta_i (joint value plus offset) [rad].
         d: d_i [m].
+
+    Raises:
+        InputError, ShapeError, NonFiniteError: an argument that is not one finite
+            real number.
     """
+    return _dh_transform(as_float(alpha, "alpha", unit="rad"), as_float(a, "a", unit="m"),
+                         as_float(theta, "theta", unit="rad"), as_float(d, "d", unit="m"))
+
+
+def _dh_transform(alpha: float, a: float, theta: float, d: float) -> np.ndarray:
+    """:func:`modified_dh_transform` of checked numbers."""
     ca, sa = math.cos(alpha), math.sin(alpha)
     ct, st = math.cos(theta), math.sin(theta)
     return np.array(
@@ -242,12 +252,28 @@ def dh_frames(params: ModifiedDH, q: np.ndarray, base: np.ndarray | None = None)
 
     Returns:
         Frame i in the output frame, shape (8, 4, 4).
+
+    Raises:
+        InputError: ``params`` is not a :class:`ModifiedDH`.
+        ShapeError, NonFiniteError: ``q`` is not 7 finite angles, ``base`` not a
+            finite (4, 4) matrix.
     """
-    q = np.asarray(q, dtype=float)
+    check_instance(params, "params", ModifiedDH)
+    q = as_vectors(q, "q", 7)
+    if q.shape != (7,):
+        raise ShapeError(f"q must be one configuration of shape (7,) [rad], got shape "
+                         f"{q.shape}.", argument="q")
     out = np.empty((8, 4, 4))
-    out[0] = np.eye(4) if base is None else base
+    if base is None:
+        out[0] = np.eye(4)
+    else:
+        b = as_array(base, "base")
+        if b.shape != (4, 4):
+            raise ShapeError(f"base must be a homogeneous transform of shape (4, 4), got "
+                             f"shape {b.shape}.", argument="base")
+        out[0] = b
     for i in range(7):
-        out[i + 1] = out[i] @ modified_dh_transform(
+        out[i + 1] = out[i] @ _dh_transform(
             params.alpha[i], params.a[i], q[i] + params.offset[i], params.d[i]
         )
     return out

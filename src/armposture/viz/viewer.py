@@ -98,13 +98,23 @@ class PostureStyle:
 
     Attributes:
         label: the name shown in the legend and in the scene.
-        colour: ``0xRRGGBB``.
-        opacity: 1 is opaque.
+        colour: ``0xRRGGBB``, an integer in ``[0, 0xFFFFFF]``.
+        opacity: in ``(0, 1]``; 1 is opaque.
+
+    Raises:
+        InputError, NonFiniteError: a field of the wrong type or out of range.
     """
 
     label: str
     colour: int
     opacity: float = 1.0
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "label", as_text(self.label, "PostureStyle.label"))
+        object.__setattr__(self, "colour", as_int(self.colour, "PostureStyle.colour", low=0,
+                                                  high=0xFFFFFF))
+        object.__setattr__(self, "opacity", as_float(
+            self.opacity, "PostureStyle.opacity", low=0.0, low_open=True, high=1.0))
 
 
 #: Styles of the standard postures, by posture name.
