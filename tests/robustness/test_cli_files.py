@@ -234,7 +234,7 @@ STATIC_FILES = {
     "other marker set": ("tennis", "ScapulaL1", "kinematics_tennis_serve.c3d"),
 }
 CASE_CLASSES["CLI bad file contents: reaching --static (wheelchair calibration)"] = len(
-    STATIC_FILES) - 1  # the folder case is a known gap (xfail)
+    STATIC_FILES)
 
 
 @pytest.mark.parametrize("case", sorted(STATIC_FILES))
@@ -242,9 +242,6 @@ def test_reaching_static_bad_file(case, shared_data, tmp_path, capsys):
     recording = shared_data / "kineticstoolkit" / "kinematics_racing_propulsion.c3d"
     if not recording.is_file():
         pytest.skip("kineticstoolkit wheelchair recording not in ../shared/data")
-    if case == "folder":
-        pytest.xfail("read_c3d reports a folder given as a file as 'not found' (mocap/c3d.py; "
-                     "its owner is told)")
     content, words, name = STATIC_FILES[case]
     static = tmp_path / name
     if content == "tennis":
@@ -262,6 +259,7 @@ def test_reaching_static_bad_file(case, shared_data, tmp_path, capsys):
 # ---- wrist --data ---------------------------------------------------------------------------
 
 CASE_CLASSES["CLI bad file contents: wrist --data (a file, a missing folder)"] = 2
+CASE_CLASSES["CLI documented result: wrist --data, a folder without the recordings"] = 1
 
 
 @pytest.mark.parametrize("case", ["a file", "missing"])
@@ -273,6 +271,21 @@ def test_wrist_bad_data_folder(case, tmp_path, capsys):
     code, _, err = _run(["wrist", "--quick", "--no-figures", "--data", data, "-o", out], capsys)
     _refused(code, err, "no such folder", "recordings")
     assert not out.exists()
+
+
+def test_wrist_data_folder_without_recordings(tmp_path, capsys):
+    """The study runs without real data and says why; no empty real-data table."""
+    data = tmp_path / "recordings"
+    (data / "rotations").mkdir(parents=True)
+    (data / "notes.txt").write_text("x")
+    out = tmp_path / "w"
+    code, stdout, err = _run(["wrist", "--quick", "--no-figures", "--data", data, "-o", out],
+                             capsys)
+    assert code == 0, err
+    line = next(x for x in stdout.splitlines() if x.startswith("real recordings:"))
+    assert "not found in" in line and "recordings" in line and "drill.csv" in line
+    assert not (out / "wrist_real_data.csv").exists()
+    assert json.loads((out / "wrist_results.json").read_text())["real_data"] is None
 
 
 # ---- humans DATA_DIR ------------------------------------------------------------------------

@@ -19,7 +19,8 @@ simulated subjects playing the clock game hand-held and attached to a simulated
 InMotion3 wrist robot (motors off, gravity compensation, force control), the
 identification of the robot's PS axis, its perceived inertia and Table I, and
 the Donders fits of the real recordings (wheelchair racing, drill postures)
-when the data folder is found.
+when the data folder is found. A folder without those recordings runs the study
+without real data: the output says so and no wrist_real_data.csv is written.
 
 Output (DIR, a folder): CSV tables (Donders coefficients C1-C6 without unit,
 for the rotation vector tan(theta/2) * axis of the hand in the forearm; torques
@@ -41,7 +42,8 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
         quick_help="small settings (a few seconds)")
     p.add_argument("--data", default=None, metavar="DIR", type=folder,
                    help="folder of the real recordings (default: $ARMPOSTURE_DATA or "
-                        "../shared/data; a folder, so not '-')")
+                        "../shared/data; a folder, so not '-'); a folder holding none "
+                        "of them runs the study without real data, and says so")
     p.add_argument("--no-figures", action="store_true", help="tables only, no PNG figures")
     p.set_defaults(func=run)
 
@@ -51,7 +53,7 @@ def run(args: argparse.Namespace) -> int:
     from pathlib import Path
 
     from ..exceptions import DataFileError
-    from ..studies.wrist import run_study
+    from ..studies.wrist import REAL_RECORDINGS, run_study
     from ._common import output_folder, progress, summary
 
     if args.data and not Path(args.data).is_dir():
@@ -80,8 +82,11 @@ def run(args: argparse.Namespace) -> int:
         keys = ("peak_ps", "peak_3dof", "mean_ps", "mean_3dof")
         print(f"  {c:4s}  " + "  ".join(f"{r[k][0]:.3f}+-{r[k][1]:.3f}" for k in keys))
     real = res.get("real_data")
-    if not real:
-        print("real recordings: not found (set ARMPOSTURE_DATA or pass --data); skipped")
+    if not real:  # no folder, or none of the recordings in it: no real-data table
+        where = f" in {args.data}" if args.data else ""
+        print(f"real recordings: not found{where} (the study reads "
+              f"{', '.join(REAL_RECORDINGS)}; set ARMPOSTURE_DATA or pass --data); skipped, "
+              "no wrist_real_data.csv written")
     if real and "racing" in real:
         rc = real["racing"]
         print(f"racing hand-in-forearm: thickness {rc['thickness']:.4f} (x along the forearm), "

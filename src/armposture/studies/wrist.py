@@ -113,6 +113,10 @@ FIGURE_CAPTIONS: dict[str, str] = {
 N_TABLE_I_SEEDS = 4
 
 
+#: The real recordings the study reads, relative to the data folder.
+REAL_RECORDINGS = ("kineticstoolkit/kinematics_racing_propulsion.c3d", "rotations/drill.csv")
+
+
 def default_data_dir() -> Path | None:
     """``$ARMPOSTURE_DATA`` or ``<repo>/../shared/data`` if it exists, else None."""
     env = local_folder()  # the one place that reads ARMPOSTURE_DATA
@@ -140,7 +144,7 @@ def real_data_results(data_dir: Path) -> dict:
         "drill_missing": int}``; entries absent when their file is.
     """
     out: dict = {}
-    racing = data_dir / "kineticstoolkit" / "kinematics_racing_propulsion.c3d"
+    racing = data_dir / REAL_RECORDINGS[0]
     if racing.is_file():
         h = hand_in_forearm_rotvecs(racing, "R")
         fit = fit_donders(h.rotvec)
@@ -170,7 +174,7 @@ def real_data_results(data_dir: Path) -> dict:
             "coefficients_deg_form": fit_deg.coefficients.tolist(),
             "thickness_deg_form": float(fit_deg.thickness),
         }
-    drill = data_dir / "rotations" / "drill.csv"
+    drill = data_dir / REAL_RECORDINGS[1]
     if drill.is_file():
         tab = read_quaternion_csv(drill)
         out["drill_rows"] = tab.n_rows
@@ -466,7 +470,7 @@ def run_study(
     if data_dir is not None:
         _note(progress, "wrist: real recordings")
         real = real_data_results(Path(data_dir))
-        res["real_data"] = real
+        res["real_data"] = real or None  # a folder without the recordings: no table
         real_rows = []
         if "racing" in real:
             rc = real["racing"]
@@ -480,10 +484,11 @@ def run_study(
             else:
                 real_rows.append([label, e["n"], "", *e["coefficients"], e["thickness"],
                                   e["thickness_deg_form"], e["max_angle_deg"]])
-        files["wrist_real_data.csv"] = _csv_text(
-            ["recording", "n_used", "n_missing", *COEFS, "thickness", "thickness_deg_footnote1",
-             "max_angle_deg_or_error"], real_rows,
-        )
+        if real_rows:
+            files["wrist_real_data.csv"] = _csv_text(
+                ["recording", "n_used", "n_missing", *COEFS, "thickness",
+                 "thickness_deg_footnote1", "max_angle_deg_or_error"], real_rows,
+            )
     else:
         res["real_data"] = None
 
