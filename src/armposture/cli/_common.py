@@ -35,9 +35,11 @@ __all__ = [
     "at_data_row",
     "folder",
     "final_path",
+    "finite_number",
     "flat_index",
     "name_rows",
     "output_folder",
+    "positive_number",
     "progress",
     "read_failure",
     "record_of",
@@ -119,6 +121,27 @@ def seed(text: str) -> int:
         raise argparse.ArgumentTypeError(f"{text!r} is not an integer; give a seed >= 0") from None
     if value < 0:
         raise argparse.ArgumentTypeError(f"{value} is negative; give a seed >= 0")
+    return value
+
+
+def finite_number(text: str) -> float:
+    """An ``argparse`` type: a finite real number (``nan``, ``inf`` and text refused)."""
+    import math
+
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a number") from None
+    if not math.isfinite(value):
+        raise argparse.ArgumentTypeError(f"{text!r}: give a finite number")
+    return value
+
+
+def positive_number(text: str) -> float:
+    """An ``argparse`` type: a finite real number > 0 (a rate, a duration, a window)."""
+    value = finite_number(text)
+    if value <= 0:
+        raise argparse.ArgumentTypeError(f"{text!r}: give a number > 0")
     return value
 
 

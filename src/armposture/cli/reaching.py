@@ -88,9 +88,27 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
                    default="soechting_flanders",
                    help="simulated subject: the independent Soechting-Flanders model "
                         "(default) or the Criterion I-based one")
-    p.add_argument("--rate", type=float, default=None, metavar="HZ",
-                   help="sampling rate of the simulation [Hz] (default 200, quick 25)")
+    p.add_argument("--rate", type=simulation_rate, default=None, metavar="HZ",
+                   help="sampling rate of the simulation [Hz], in (0, 10000] (default 200, "
+                        "quick 25)")
     p.set_defaults(func=run)
+
+
+#: The highest simulation rate accepted [Hz]: beyond any motion-capture system, and the
+#: simulation's time and memory grow with the rate.
+MAX_RATE_HZ = 10_000.0
+
+
+def simulation_rate(text: str) -> float:
+    """An ``argparse`` type: the simulation's sampling rate, in (0, MAX_RATE_HZ] Hz."""
+    from ._common import positive_number
+
+    value = positive_number(text)
+    if value > MAX_RATE_HZ:
+        raise argparse.ArgumentTypeError(
+            f"{text!r}: at most {MAX_RATE_HZ:g} Hz (the default is 200 Hz, where Criterion II "
+            "has converged)")
+    return value
 
 
 def run(args: argparse.Namespace) -> int:

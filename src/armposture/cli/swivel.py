@@ -10,7 +10,14 @@ import argparse
 import sys
 from typing import TYPE_CHECKING, Any
 
-from ._common import add_arm_options, add_subcommand, at_data_row, read_failure
+from ._common import (
+    add_arm_options,
+    add_subcommand,
+    at_data_row,
+    finite_number,
+    positive_number,
+    read_failure,
+)
 
 if TYPE_CHECKING:
     from ..criteria import StreamSample, SwivelStream
@@ -70,7 +77,7 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
                    help="output CSV ('-': standard output)")
     add_arm_options(p, height_help="body height [m]: segment lengths and the mouth target "
                                    "(1.75)")
-    p.add_argument("--initial-swivel-deg", type=float, default=None, metavar="DEG",
+    p.add_argument("--initial-swivel-deg", type=finite_number, default=None, metavar="DEG",
                    help="Criterion II swivel angle at the first row [deg] (default: the "
                         "measured one with elbow columns, else Criterion I's)")
     p.add_argument("--weight", type=float, default=None, metavar="W",
@@ -80,7 +87,7 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
                    help="combined: fit the weight to the measured swivel (needs elbow and "
                         "shoulder columns) and print it on standard error")
     window = p.add_argument(
-        "--window-s", type=float, default=None, metavar="SECONDS",
+        "--window-s", type=positive_number, default=None, metavar="SECONDS",
         help="Criterion II: the Savitzky-Golay smoothing window of the wrist [s] "
              "(default: criteria/criterion_two.toml, 0.11 s)")
     window.config_key = "filter.window_s"  # type: ignore[attr-defined]
@@ -435,6 +442,30 @@ def _write(path: str, t, used, q, moved, wrist_moved, singular) -> None:
         pacsv.write_csv(table, handle, options)
 
 
+#: Flags that apply to some criteria only: (attribute, flag, the criteria using it).
+_CRITERION_FLAGS = (("weight", "--weight", ("combined",)),
+                    ("fit_weight", "--fit-weight", ("combined",)),
+                    ("initial_swivel_deg", "--initial-swivel-deg", ("two", "combined")),
+                    ("window_s", "--window-s", ("two", "combined")))
+
+
+def _check_criterion_flags(args: argparse.Namespace) -> None:
+    """Refuse a flag the chosen criterion does not use (it would be ignored silently).
+
+    Raises:
+        InputError: naming the flag and the criteria it applies to.
+    """
+    from ..exceptions import InputError
+
+    for attribute, flag, criteria in _CRITERION_FLAGS:
+        value = getattr(args, attribute, None)
+        if value not in (None, False) and args.criterion not in criteria:
+            raise InputError(
+                f"{flag} applies to --criterion {' or '.join(criteria)}, not to "
+                f"--criterion {args.criterion}: add --criterion {criteria[-1]} or drop {flag}.",
+                argument=attribute)
+
+
 def run(args: argparse.Namespace) -> int:
     """Compute the swivel and joint angles and write ``args.output``."""
     import math
@@ -454,6 +485,7 @@ def run(args: argparse.Namespace) -> int:
     from ..criteria.filtering import check_time
     from ..exceptions import ArmPostureError, ConfigError, InputError
     from ._common import flat_index, summary
+    _check_criterion_flags(args)
     data = _read(args.input)
     t = _check_rows_time(data["time"])
     t = check_time(t)

@@ -21,7 +21,13 @@ import math
 import sys
 import time
 
-from ._common import add_arm_options, add_subcommand, read_failure
+from ._common import (
+    add_arm_options,
+    add_subcommand,
+    finite_number,
+    positive_number,
+    read_failure,
+)
 
 DESCRIPTION = """\
 Show arm postures in a 3D viewer (meshcat in the browser, served on 127.0.0.1
@@ -65,25 +71,25 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
     add_arm_options(p, height_help="body height [m]: segment lengths and the mouth target "
                                    "(1.75)")
     src = p.add_mutually_exclusive_group()
-    src.add_argument("--wrist", type=float, nargs=3, metavar=("X", "Y", "Z"),
+    src.add_argument("--wrist", type=finite_number, nargs=3, metavar=("X", "Y", "Z"),
                      help="wrist centre in the base frame [m] (default 0.15 0.4 -0.2)")
-    src.add_argument("--q-deg", type=float, nargs="+", metavar="Q",
+    src.add_argument("--q-deg", type=finite_number, nargs="+", metavar="Q",
                      help="joint angles q1..q7 of one posture [deg]")
     src.add_argument("--csv", metavar="FILE",
                      help="CSV of joint angles (see above), or - for standard input")
-    p.add_argument("--swivel-deg", type=float, nargs="*", default=[], metavar="PHI",
+    p.add_argument("--swivel-deg", type=finite_number, nargs="*", default=[], metavar="PHI",
                    help="with --wrist: also show these swivel angles [deg]")
     p.add_argument("--within-limits", action="store_true",
                    help="refuse (error, non-zero exit) a posture outside the joint "
                         "limits instead of drawing it with a warning and a label")
-    p.add_argument("--fps", type=float, default=30.0,
+    p.add_argument("--fps", type=positive_number, default=30.0,
                    help="animation frame rate [frames per second] (30)")
     p.add_argument("--no-mouth", action="store_true", help="do not draw the mouth target")
     p.add_argument("--manipulability", action="store_true",
                    help="draw the manipulability ellipsoid of each still posture")
     p.add_argument("--export", metavar="FILE.html",
                    help="write an offline page (or - for standard output) and exit")
-    p.add_argument("--seconds", type=float, default=None,
+    p.add_argument("--seconds", type=positive_number, default=None,
                    help="serve for this long [s] then exit (default: until Ctrl-C)")
     p.set_defaults(func=run)
 
