@@ -83,3 +83,9 @@ def test_a_statement_row_says_why_its_difference_is_empty(tmp_path):
                                   {"quick": True}, root=tmp_path))
     assert text.count(STATEMENT_DIFFERENCE) == 1
     assert "inside: 4.6 below the bound" in text
+
+
+def test_a_paper_spread_is_written_as_the_report_writes_its_own():
+    assert format_value("0.181 +- 0.048") == "0.181 ± 0.048"
+    assert format_value("1.306+-0.04") == "1.306 ± 0.04"
+    assert format_value("< 5") == "< 5"

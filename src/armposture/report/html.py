@@ -11,6 +11,7 @@ import csv
 import html
 import json
 import math
+import re
 import struct
 from collections.abc import Sequence
 from pathlib import Path
@@ -112,7 +113,8 @@ def format_value(value: Any) -> str:
         if not math.isfinite(value):
             return "infinite" if value > 0 else "-infinite"
         return f"{value:.4g}"
-    return str(value)
+    # one notation for a spread: the papers' "x +- sd" as the report's "x ± sd"
+    return re.sub(r"\s*\+-\s*", " ± ", str(value))
 
 
 def difference(ours: Any, paper: Any) -> str:
