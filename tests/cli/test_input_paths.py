@@ -69,3 +69,11 @@ def test_a_plainly_missing_column_gets_no_hint(tmp_path, capsys):
     err = error_of(capsys, ["swivel", str(src), "-o", str(tmp_path / "o.csv")])
     assert err.rstrip().endswith("missing column(s) wrist_z; the header is "
                                  "time,wrist_x,wrist_y."), err
+
+
+def test_reproduce_onto_a_file_names_the_fix_and_keeps_the_file(tmp_path, capsys):
+    target = tmp_path / "reach.csv"
+    target.write_text("time,wrist_x,wrist_y,wrist_z\n", encoding="utf-8")
+    err = error_of(capsys, ["reproduce", "--quick", "--only", "drawing", "-o", str(target)])
+    assert "exists and is not a folder" in err and "choose another -o DIR" in err, err
+    assert target.read_text(encoding="utf-8") == "time,wrist_x,wrist_y,wrist_z\n"

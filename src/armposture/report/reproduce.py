@@ -322,7 +322,8 @@ def _prepare_destination(out: Path) -> None:
     """Refuse to replace a non-empty folder that is not an armposture report."""
     if out.exists():
         if not out.is_dir():
-            raise InputError(f"report destination {out} exists and is not a folder")
+            raise InputError(f"report destination {out} exists and is not a folder (a file "
+                             "is never replaced by a report); choose another -o DIR")
         if any(out.iterdir()) and not (out / MARKER_FILE).exists():
             raise InputError(
                 f"report destination {out} is a non-empty folder that is not an armposture "
