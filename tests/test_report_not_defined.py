@@ -89,3 +89,24 @@ def test_a_paper_spread_is_written_as_the_report_writes_its_own():
     assert format_value("0.181 +- 0.048") == "0.181 ± 0.048"
     assert format_value("1.306+-0.04") == "1.306 ± 0.04"
     assert format_value("< 5") == "< 5"
+
+
+def test_the_missing_data_block_says_which_folder_was_looked_at(tmp_path, monkeypatch):
+    from armposture.report.reproduce import _data_folder, _data_folder_why
+
+    empty = tmp_path / "empty"
+    empty.mkdir()
+    monkeypatch.setenv("ARMPOSTURE_DATA", str(empty))
+    assert _data_folder() is None
+    why = _data_folder_why()
+    assert why == (f"the folder named by ARMPOSTURE_DATA, {empty}, holds none of the "
+                   "subfolders pyomeca/, kineticstoolkit/, rotations/, ue_adl/")
+    monkeypatch.setenv("ARMPOSTURE_DATA", str(tmp_path / "nowhere"))
+    assert _data_folder_why().endswith(f"{tmp_path / 'nowhere'}, does not exist")
+    page = render_report([], {"quick": True, "data_folder": None, "data_folder_why": why},
+                         root=tmp_path)
+    text = _visible(page)
+    assert f"Why: {why}, so the rows and figures" in text
+    # without the reason (an older caller) the general sentence stays
+    text = _visible(render_report([], {"quick": True, "data_folder": None}, root=tmp_path))
+    assert "Why: neither the folder named by ARMPOSTURE_DATA nor ../shared/data" in text

@@ -383,10 +383,12 @@ def _data_block(meta: dict) -> str:
     if folder:
         return (f"<p class='meta'>Real recordings read from <code>{_esc(folder)}</code>; "
                 "everything else is simulated and labelled so.</p>")
+    why = meta.get("data_folder_why") or (
+        "neither the folder named by ARMPOSTURE_DATA nor ../shared/data (beside the working "
+        "folder or the repository) exists")
     return (
-        "<div class='missing'><p><b>Not available: the real recordings.</b> Why: neither "
-        "the folder named by <code>ARMPOSTURE_DATA</code> nor <code>../shared/data</code> "
-        "(beside the working folder or the repository) exists, so the rows and figures "
+        "<div class='missing'><p><b>Not available: the real recordings.</b> Why: "
+        f"{_esc(why)}, so the rows and figures "
         "computed from recorded motion (the wrist study's wheelchair-racing and drill "
         "recordings) are left out and only simulated results are shown. How to get them: "
         "place the recordings in <code>../shared/data</code> (layout in its README: "

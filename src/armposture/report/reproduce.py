@@ -416,6 +416,8 @@ def reproduce(
             }
             metrics = _metrics(outcomes, meta)
             meta["data_folder"] = _data_folder()  # shown in the page, not a metric
+            if meta["data_folder"] is None:
+                meta["data_folder_why"] = _data_folder_why()
             atomic_write_text(build / "metrics.json",
                               json.dumps(metrics, indent=2, allow_nan=False) + "\n")
             atomic_write_text(build / MARKER_FILE, "armposture report\n")
@@ -507,6 +509,23 @@ def _data_folder() -> str | None:
     if folder is None or not folder.is_dir():
         return None
     return str(folder) if any((folder / s).is_dir() for s in DATA_SUBFOLDERS) else None
+
+
+def _data_folder_why() -> str:
+    """Why no folder of real recordings was found, in words for the report's reader."""
+    import os
+
+    from ..datasets import ENV_VAR, data_folder
+
+    folder = data_folder()
+    named = f"the folder named by {ENV_VAR}" if os.environ.get(ENV_VAR) else "the folder"
+    if folder is None:
+        return (f"neither the folder named by {ENV_VAR} nor ../shared/data (beside the "
+                "working folder or the repository) exists")
+    if not folder.is_dir():
+        return f"{named}, {folder}, does not exist"
+    return (f"{named}, {folder}, holds none of the subfolders "
+            f"{', '.join(s + '/' for s in DATA_SUBFOLDERS)}")
 
 
 def _version() -> str:
