@@ -85,7 +85,9 @@ _LIBRARY_NAMES = {"body_mass": "mass", "upper_arm_length": "upper_arm",
 _VALUE = r"""(?:'[^']*'|"[^"]*"|\.\.\.|[\w.]+)"""
 _PYTHON_REMEDY = re.compile(
     rf"""[,;]?\s*(?:or )?pass [a-z_]+\s*=\s*{_VALUE}(?:\s*(?:/|or)\s*(?:[a-z_]+\s*=\s*)?"""
-    rf"""{_VALUE})*(?: \[\w+\])?""")
+    rf"""{_VALUE})*(?: \[\w+\])?"""
+    # and what it is for ("... to flag such samples instead of raising"): Python only too
+    r"""(?: (?:to|for|so that) [^.;]*)?""")
 #: "(see Arm.feasible_swivel, Arm.nearest_feasible)" (the Python API)
 _API_REFERENCE = re.compile(r"\s*\(see (?:[A-Za-z_]+\.[a-z_]+(?:, )?)+\)")
 

@@ -43,7 +43,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from .._validation import as_array, as_float, as_int, as_text
-from ..exceptions import InputError, ModelError, ShapeError
+from ..exceptions import InputError, ModelError, ShapeError, SingularConfigurationError
 from .export import LegendEntry, SceneRecorder, render_static_html, require_meshcat, save_html
 
 if TYPE_CHECKING:
@@ -387,6 +387,13 @@ class ArmViewer:
                 _PlaneGeometry(0.8 * LABEL_SIZE, 0.8 * LABEL_SIZE), _text_material(value)))
         else:
             node["label_value"].delete()
+        if swivel:
+            try:
+                self._circle_geometry(q)
+            except SingularConfigurationError:
+                # a stretched (or fully folded) arm: the elbow lies on the shoulder-wrist
+                # line, its circle is a point and the swivel angle is undefined
+                swivel = False
         if elbow_circle:
             self.show_elbow_circle(name)
         if swivel:
@@ -399,7 +406,10 @@ class ArmViewer:
         """The swivel angle shown under a still posture's label (``"φ = -65°"``), or ``""``."""
         if name in self._moving or len(self._frames) < 3 or "deg" in self.style(name).label:
             return ""  # an animation (its angle changes), or the label says it already
-        degrees = round(math.degrees(self._circle_geometry(q)[5]))
+        try:
+            degrees = round(math.degrees(self._circle_geometry(q)[5]))
+        except SingularConfigurationError:
+            return "φ undefined"  # stretched or folded arm: the elbow is on the S-W line
         return f"φ = {degrees:+d}°" if degrees else "φ = 0°"
 
     def _anchor(self, q: np.ndarray) -> np.ndarray:
@@ -561,14 +571,26 @@ class ArmViewer:
         return q
 
     # ------------------------------------------------------------------ annotations
-    def _circle_geometry(self, q: np.ndarray):
-        """Centre, unit axes (u, v, n) of the elbow circle and its radius [m]."""
-        from ..swivel import swivel_angle, swivel_frame
+    def _circle_frame(self, q: np.ndarray):
+        """Centre, unit axes (u, v, n) of the elbow circle and its radius [m].
+
+        Defined for a stretched arm too (radius 0: the circle is a point); raises
+        :class:`SingularConfigurationError` only for a wrist at the shoulder.
+        """
+        from ..swivel import swivel_frame
 
         s, e, w = self._sew(q)
         n, u, v = swivel_frame(s, w, self.reference)
         centre = s + np.dot(e - s, n) * n
         radius = float(np.linalg.norm(e - centre))
+        return centre, u, v, n, radius
+
+    def _circle_geometry(self, q: np.ndarray):
+        """:meth:`_circle_frame` and the swivel angle [rad] (raises where it is undefined)."""
+        from ..swivel import swivel_angle
+
+        s, e, w = self._sew(q)
+        centre, u, v, n, radius = self._circle_frame(q)
         phi = float(swivel_angle(s, e, w, self.reference))
         return centre, u, v, n, radius, phi
 
@@ -580,7 +602,7 @@ class ArmViewer:
         """
         import meshcat.geometry as g
 
-        centre, u, v, n, radius, _ = self._circle_geometry(self._postures[name])
+        centre, u, v, n, radius = self._circle_frame(self._postures[name])
         st = self.style(name)
         node = self._root["annotations"][name]["elbow_circle"]
         node["shape"].set_object(_unit_circle(st.colour))
@@ -743,7 +765,7 @@ class ArmViewer:
                     _animate_transform(frame["leader"], self._leader(name, traj[i]))
                 ann = self._root["annotations"][name]
                 if elbow_circle and len(self._frames) >= 3:
-                    centre, u, v, n, radius, _ = self._circle_geometry(traj[i])
+                    centre, u, v, n, radius = self._circle_frame(traj[i])
                     with anim.at_frame(ann, i) as frame:
                         _animate_transform(frame["elbow_circle"],
                                            _circle_transform(centre, u, v, n, radius))
