@@ -39,3 +39,23 @@ def test_swivel_help_states_the_defaults_of_the_repair_flags(capsys):
     # the default is named as a default, not as if it were the error's name
     assert "or raise, an error (default: nearest)" in text, text
     assert "(column 'wrist_moved', counted on stderr) (default: raise)" in text, text
+
+
+def test_an_unreachable_wrist_names_the_flag_that_answers_it(tmp_path, capsys):
+    from ._helpers import reach, wrist_csv
+
+    t, w = reach()
+    w[10] = [0.45, 0.45, 0.0]  # 0.64 m: out of reach, in metres
+    src = wrist_csv(tmp_path / "far.csv", t, w)
+    assert main(["swivel", str(src), "-o", str(tmp_path / "o.csv")]) == 2
+    err = capsys.readouterr().err
+    assert "data row 11" in err and "out of reach" in err
+    assert "). Give --on-unreachable nearest to move such wrists onto the reachable" in err
+    # in millimetres the advice is the unit, not moving the wrist
+    src = wrist_csv(tmp_path / "mm.csv", t, 1000 * reach()[1])
+    assert main(["swivel", str(src), "-o", str(tmp_path / "o.csv")]) == 2
+    err = capsys.readouterr().err
+    assert "millimetres" in err and "--on-unreachable" not in err
+    # the flag does what the message says
+    assert main(["swivel", str(tmp_path / "far.csv"), "--on-unreachable", "nearest",
+                 "-o", str(tmp_path / "o.csv")]) == 0

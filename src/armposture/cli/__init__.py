@@ -145,6 +145,13 @@ def cli_message(exc: BaseException, parser: argparse.ArgumentParser | None = Non
     if index is not None:
         message = name_rows(message, index)
     hint = unit_hint(exc)
+    if not hint:
+        # a flag of the command that turns this error into a flagged answer (its
+        # ``remedy_for_error``: error class -> sentence); not when the unit is suspect
+        for action in parser._actions if parser is not None else ():
+            for kind, remedy in getattr(action, "remedy_for_error", {}).items():
+                if isinstance(exc, kind) and remedy not in message:
+                    hint = " " + remedy
     if hint and not message.rstrip().endswith((".", "!", "?")):
         message = message.rstrip() + "."  # the hint is a sentence of its own
     return message + hint

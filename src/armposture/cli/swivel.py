@@ -99,10 +99,15 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
     # the library's remedy for a posture outside the limits, on the command line
     infeasible.remedy_for = {  # type: ignore[attr-defined]
         "pass limits='ignore'": "give --on-infeasible nearest (the nearest feasible angle)"}
-    p.add_argument("--on-unreachable", choices=("raise", "nearest"), default="raise",
+    unreachable = p.add_argument("--on-unreachable", choices=("raise", "nearest"), default="raise",
                    help="a wrist out of reach: raise, an error, or nearest, the nearest "
                         "reachable wrist (column 'wrist_moved', counted on stderr) "
                         "(default: raise)")
+    from ..exceptions import UnreachableError
+
+    unreachable.remedy_for_error = {  # type: ignore[attr-defined]
+        UnreachableError: "Give --on-unreachable nearest to move such wrists onto the "
+                          "reachable shell (flagged in the column wrist_moved)."}
     p.set_defaults(func=run)
 
 
