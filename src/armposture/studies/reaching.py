@@ -54,9 +54,9 @@ SUBJECT_MODELS: dict[str, Callable] = {
 CONVERGED_RATE_HZ = 200.0
 #: Sampling rate of the quick study [Hz]: NOT converged for Criterion II (cost).
 QUICK_RATE_HZ = 25.0
-#: Seeds of the simulated protocol (from seed 0) over which the report gives the
-#: measured and Criterion I numbers (mean and spread), quick and default size; Criterion
-#: II (seconds to minutes a seed) runs on the first seed only.
+#: Seeds of the simulated protocol (from seed 0) over which the report gives every
+#: number (mean and spread), quick and default size. Criterion II costs about 1.3 s a
+#: seed in a quick run (25 Hz) and about two minutes at the default size (200 Hz).
 N_SEEDS_QUICK, N_SEEDS_DEFAULT = 5, 3
 
 
@@ -413,12 +413,14 @@ def report_section(out_dir: Path, *, quick: bool, progress=None, criterion_two: 
     rate = QUICK_RATE_HZ if quick else CONVERGED_RATE_HZ
     n_seeds = N_SEEDS_QUICK if quick else N_SEEDS_DEFAULT
     if progress:
-        progress(f"measured and Criterion I over seeds 0-{n_seeds - 1}")
-    # the measured and Criterion I numbers over more seeds (cheap: no Criterion II)
+        progress(f"every estimator again on seeds 1-{n_seeds - 1} (the spread over seeds)")
+    # every number over more seeds (Criterion II too: its verdict near the paper's bound
+    # may flip from one seed to another)
     per_seed = [_row_numbers(a)] + [
         _row_numbers(_simulate_and_analyse(
             s, subject=subject, rate=rate, n_subjects=2 if quick else 5,
-            repeats=1 if quick else 5, criterion_two=False)[0]) for s in range(1, n_seeds)]
+            repeats=1 if quick else 5, criterion_two=criterion_two)[0])
+        for s in range(1, n_seeds)]
     # what each number owes to the construction of the simulated subject
     why = {
         "measured": ("by construction: the simulated posture depends on the target position "
@@ -444,7 +446,7 @@ def report_section(out_dir: Path, *, quick: bool, progress=None, criterion_two: 
 
     def ours(key: str) -> tuple[float | str, str]:
         values = [m[key] for m in per_seed if key in m]
-        if len(values) < len(per_seed):  # Criterion II: the first seed only
+        if len(values) < 2:  # one seed only: no spread to give
             return round(per_seed[0][key], 2), ONE_SEED
         return over_seeds(values, digits=2)
 
@@ -473,6 +475,8 @@ def report_section(out_dir: Path, *, quick: bool, progress=None, criterion_two: 
                 "better followed by Criterion I than by II", "deg",
                 f"SIMULATED {subject} subjects; {why[src]}", "004 Fig 9", spread))
     metrics["reaching.seeds_measured_and_criterion_one"] = float(n_seeds)
+    if criterion_two:
+        metrics["reaching.seeds_criterion_two"] = float(n_seeds)
     metrics["reaching.rate_hz"] = rate
     summary = (
         f"{SIMULATED_LABEL}. {len(a.subjects)} simulated subjects, {len(a.trials)} trials of "
