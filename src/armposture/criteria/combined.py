@@ -49,6 +49,9 @@ def combine(swivel_one: Any, swivel_two: Any, weight: float | None = None) -> np
         Combined swivel angles [rad] in ``(-pi, pi]``
         (:func:`~armposture.kinematics.wrap_angle`), shape of the broadcast.
 
+    Raises:
+        ShapeError: ``swivel_one`` and ``swivel_two`` do not broadcast together.
+
     Example:
         >>> from armposture.criteria import combine
         >>> float(combine(0.2, -0.4, 0.25))
@@ -59,6 +62,15 @@ def combine(swivel_one: Any, swivel_two: Any, weight: float | None = None) -> np
         raise InputError(f"weight must be in [0, 1], got {w}.", argument="weight")
     a = as_array(swivel_one, "swivel_one")
     b = as_array(swivel_two, "swivel_two")
+    if a.shape != b.shape:
+        try:
+            np.broadcast_shapes(a.shape, b.shape)
+        except ValueError:
+            raise ShapeError(
+                f"swivel_one {a.shape} and swivel_two {b.shape} must broadcast together "
+                f"(the two estimates of the same samples).",
+                argument="swivel_two",
+            ) from None
     return wrap_angle(a + (1.0 - w) * wrap_angle(b - a))
 
 

@@ -447,14 +447,18 @@ def criterion_one_brute_force(
         A :class:`BruteForceResult`.
 
     Raises:
+        InputError: ``arm`` is not an :class:`armposture.Arm`.
         UnreachableError: a wrist out of reach.
         SingularConfigurationError: the shoulder-wrist axis along the reference, the
             target at the wrist or on the shoulder-wrist line (as :func:`criterion_one`).
         JointLimitError: ``feasible_only`` and no feasible grid angle.
     """
+    from .._validation import check_instance
     from ..exceptions import JointLimitError
+    from ..kinematics import Arm as ArmClass
     from .swivel_fan import SwivelFan
 
+    check_instance(arm, "arm", ArmClass)
     if resolution is None or jacobian is None:
         cfg = load_criterion_one()
         resolution = cfg.resolution if resolution is None else resolution

@@ -33,7 +33,7 @@ from typing import Any
 
 import numpy as np
 
-from .._validation import as_broadcast_vectors, as_vectors
+from .._validation import as_array, as_broadcast_vectors, as_vectors
 from ..exceptions import InputError, SingularConfigurationError
 from ..kinematics import DEFAULT_REFERENCE, swivel_frame, wrap_angle
 
@@ -106,7 +106,7 @@ class StereographicSEW:
         """
         s, w = as_broadcast_vectors(shoulder=shoulder, wrist=wrist)
         x_c, y_c = self._frame(_unit(w - s, "the wrist is at the shoulder"))
-        p = np.asarray(psi, float)[..., None]
+        p = as_array(psi, "psi", finite=False)[..., None]
         return x_c * np.cos(p) + y_c * np.sin(p)
 
     def offset(self, shoulder: Any, wrist: Any,
@@ -119,7 +119,8 @@ class StereographicSEW:
     def from_swivel(self, swivel: Any, shoulder: Any, wrist: Any,
                     reference: Any = DEFAULT_REFERENCE) -> np.ndarray:
         """The SEW angle ``psi = wrap(phi - beta)`` [rad] of swivel angles ``phi`` [rad]."""
-        return wrap_angle(np.asarray(swivel, float) - self.offset(shoulder, wrist, reference))
+        phi = as_array(swivel, "swivel", finite=False)
+        return wrap_angle(phi - self.offset(shoulder, wrist, reference))
 
     def to_swivel(self, psi: Any, shoulder: Any, wrist: Any,
                   reference: Any = DEFAULT_REFERENCE) -> np.ndarray:
@@ -129,7 +130,8 @@ class StereographicSEW:
             SingularConfigurationError: where the swivel angle itself is undefined (the
                 shoulder-wrist line along ``reference``).
         """
-        return wrap_angle(np.asarray(psi, float) + self.offset(shoulder, wrist, reference))
+        psi = as_array(psi, "psi", finite=False)
+        return wrap_angle(psi + self.offset(shoulder, wrist, reference))
 
 
 def exo_ul7_sew(side: str = "right") -> StereographicSEW:
@@ -140,6 +142,6 @@ def exo_ul7_sew(side: str = "right") -> StereographicSEW:
     not go (the joint limits alone would allow it); ``V = (0, 0, -1)`` (down), so that
     for the arm reaching forward ``psi`` and the swivel angle have the same zero.
     """
-    if side not in ("right", "left"):
+    if not isinstance(side, str) or side not in ("right", "left"):
         raise InputError(f"side must be 'right' or 'left', got {side!r}.", argument="side")
     return StereographicSEW([-1.0 if side == "right" else 1.0, 0.0, 0.0], [0.0, 0.0, -1.0])

@@ -869,7 +869,7 @@ def load_exo_ul7(
 
     from .. import model as exo
 
-    if side not in ("right", "left"):
+    if not isinstance(side, str) or side not in ("right", "left"):
         raise InputError(f"side must be 'right' or 'left', got {side!r}.", argument="side")
     default = (body_mass == 75.0 and height == 1.75 and upper_arm_length is None
                and forearm_length is None and sex == "male")

@@ -232,13 +232,13 @@ def swivel_frame(
         reference: the reference vector ``a`` in the same frame, shape ``(3,)``.
 
     Returns:
-        ``(n, u, v)``, each of shape ``(..., 3)``.
+        ``(n, u, v)``, each of shape ``(..., 3)`` (empty for an empty batch).
 
     Raises:
+        ShapeError: ``shoulder`` and ``wrist`` do not broadcast together.
         SingularConfigurationError: the wrist at the shoulder, or ``n`` parallel to ``a``.
     """
-    s = as_vectors(shoulder, "shoulder")
-    w = as_vectors(wrist, "wrist")
+    s, w = as_broadcast_vectors(shoulder=shoulder, wrist=wrist)
     ax, ay, az = unit_reference(reference)
     with np.errstate(invalid="ignore", divide="ignore"):  # degenerate cases raise below
         f = frame_kernel(BATCH, s[..., 0], s[..., 1], s[..., 2], w[..., 0], w[..., 1],

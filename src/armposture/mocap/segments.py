@@ -89,7 +89,8 @@ def segment_length_stats(name: str, proximal: np.ndarray, distal: np.ndarray) ->
         The statistics of the lengths [m] over the frames where both ends are seen.
 
     Raises:
-        DegenerateFitError: fewer than two frames with both ends seen.
+        DegenerateFitError: fewer than two frames with both ends seen, or both ends
+            at the same place in every such frame (a zero mean length).
         InputError: ``name`` is not text.
     """
     name = as_text(name, "name")
@@ -101,6 +102,12 @@ def segment_length_stats(name: str, proximal: np.ndarray, distal: np.ndarray) ->
         )
     seg = lengths[ok]
     mean = float(seg.mean())
+    if mean == 0.0:
+        raise DegenerateFitError(
+            f"segment {name!r}: proximal and distal coincide in every frame (length 0 m); "
+            f"pass the two ends of the segment, not the same marker twice.",
+            argument="distal",
+        )
     sd = float(seg.std(ddof=1))
     return SegmentLengthStats(
         name,
