@@ -44,8 +44,9 @@ from typing import Any, Literal
 
 import numpy as np
 
-from .._validation import as_array, as_float, as_vectors, side_sign
+from .._validation import as_float, as_vectors, side_sign
 from ..exceptions import InputError, ShapeError
+from ._trajectory import as_broadcast_arrays
 
 __all__ = [
     "Side",
@@ -116,9 +117,11 @@ def elbow_from_angles(theta: Any, eta: Any, upper_arm_length: float) -> np.ndarr
 
     Returns:
         Elbow centre in the ST frame, shape ``(..., 3)`` [m].
+
+    Raises:
+        ShapeError: ``theta`` and ``eta`` do not broadcast together.
     """
-    th = as_array(theta, "theta")
-    et = as_array(eta, "eta")
+    th, et = as_broadcast_arrays(theta=theta, eta=eta)
     l1, _ = _lengths(upper_arm_length, 1.0)
     st = np.sin(th)
     return l1 * np.stack(np.broadcast_arrays(st * np.cos(et), st * np.sin(et), np.cos(th)), -1)
@@ -152,8 +155,7 @@ def wrist_from_angles(
         >>> np.round(w, 12).tolist()  # arm hanging, forearm horizontal forward
         [0.25, 0.0, 0.3]
     """
-    th, et, be, al = (as_array(v, n) for v, n in
-                      ((theta, "theta"), (eta, "eta"), (beta, "beta"), (alpha, "alpha")))
+    th, et, be, al = as_broadcast_arrays(theta=theta, eta=eta, beta=beta, alpha=alpha)
     l1, l2 = _lengths(upper_arm_length, forearm_length)
     st, sb = np.sin(th), np.sin(be)
     x = l1 * st * np.cos(et) + l2 * sb * np.cos(al)

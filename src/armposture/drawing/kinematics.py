@@ -43,7 +43,7 @@ from typing import Any, Literal, NamedTuple, TypedDict, Unpack
 
 import numpy as np
 
-from .._validation import as_int
+from .._validation import as_float, as_int
 from ..exceptions import DegenerateFitError, InputError, TrajectoryError
 from ._trajectory import Closed, check_closed, check_time_values
 
@@ -74,16 +74,29 @@ class DerivativeOptions(TypedDict, total=False):
     cycles: int | None
 
 
-class PowerLawFit(NamedTuple):
+class _PowerLawFields(NamedTuple):
+    exponent: float
+    gain: float
+
+
+class PowerLawFit(_PowerLawFields):
     """The fitted power law ``omega = gain * kappa ** exponent``.
+
+    A named tuple ``(exponent, gain)`` of finite floats (checked when built).
 
     Attributes:
         exponent: the exponent (2/3 for the law of eq 1).
         gain: ``K`` [rad/s * m**exponent].
+
+    Raises:
+        InputError, NonFiniteError: ``exponent`` or ``gain`` not a finite real number.
     """
 
-    exponent: float
-    gain: float
+    __slots__ = ()
+
+    def __new__(cls, exponent: float, gain: float) -> PowerLawFit:
+        """Build the fit from its exponent and gain (finite real numbers)."""
+        return super().__new__(cls, as_float(exponent, "exponent"), as_float(gain, "gain"))
 
 
 def derivatives_from_spectrum(spectrum: np.ndarray, n: int, span: float) -> tuple[

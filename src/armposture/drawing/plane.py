@@ -31,9 +31,9 @@ from typing import Any, Literal
 
 import numpy as np
 
-from .._validation import as_array, as_vectors
+from .._validation import as_vectors
 from ..exceptions import DegenerateFitError, InputError
-from ._trajectory import Closed, check_closed
+from ._trajectory import Closed, as_broadcast_arrays, check_closed
 from .angles import Side, base_from_st, st_from_base
 from .fourier import fundamental_coefficients
 from .kinematics import spectral_derivatives
@@ -84,8 +84,7 @@ def normal_from_plane(azimuth: Any, elevation: Any) -> np.ndarray:
     Returns:
         Shape ``(..., 3)``, ST frame.
     """
-    chi = as_array(azimuth, "azimuth")
-    psi = as_array(elevation, "elevation")
+    chi, psi = as_broadcast_arrays(azimuth=azimuth, elevation=elevation)
     return np.stack(np.broadcast_arrays(np.cos(psi) * np.cos(chi), np.cos(psi) * np.sin(chi),
                                         -np.sin(psi)), axis=-1)
 
@@ -100,8 +99,7 @@ def primed_from_st(azimuth: Any, elevation: Any) -> np.ndarray:
     Returns:
         Shape ``(..., 3, 3)``; its first row is the normal ``b``.
     """
-    chi = as_array(azimuth, "azimuth")
-    psi = as_array(elevation, "elevation")
+    chi, psi = as_broadcast_arrays(azimuth=azimuth, elevation=elevation)
     cc, sc, cp, sp = np.cos(chi), np.sin(chi), np.cos(psi), np.sin(psi)
     zero = np.zeros_like(cc * cp)
     rows = [

@@ -149,15 +149,20 @@ def draw_parameters(ranges: RandomRanges, draws: int, seed: int) -> dict[str, np
 
     Returns:
         ``name -> array (draws,)`` [rad] for the eight names.
+
+    Raises:
+        InputError: ``ranges`` not a :class:`RandomRanges`, ``draws`` not a positive
+            integer or ``seed`` not a non-negative integer.
     """
-    if int(draws) != draws or draws < 1:
-        raise InputError(f"draws must be a positive integer, got {draws!r}.")
-    rng = np.random.default_rng(seed)
+    check_instance(ranges, "ranges", RandomRanges)
+    draws = as_int(draws, "draws", low=1)
+    rng = np.random.default_rng(as_int(seed, "seed", low=0))
     return {n: rng.uniform(*ranges.bounds[n], size=int(draws)) for n in _NAMES}
 
 
 def phase_grid(step_deg: float = 15.0) -> np.ndarray:
     """Phase lags ``0, step, ..., 360 - step`` [rad] (24 values for 15 degrees)."""
+    step_deg = as_float(step_deg, "step_deg", low=0.0, low_open=True, unit="deg")
     count = 360.0 / step_deg
     if not (step_deg > 0 and abs(count - round(count)) < 1e-9):
         raise InputError(f"step_deg must divide 360, got {step_deg!r}.")
@@ -236,8 +241,12 @@ def simulate(
 
     Returns:
         The analysed motions.
+
+    Raises:
+        InputError: ``ranges`` is not a :class:`RandomRanges` (or None), or a size,
+            seed or length out of range.
     """
-    ranges = RandomRanges() if ranges is None else ranges
+    ranges = RandomRanges() if ranges is None else check_instance(ranges, "ranges", RandomRanges)
     samples = as_int(samples, "samples", low=8)
     draws = as_int(draws, "draws", low=1)
     seed = as_int(seed, "seed", low=0)
