@@ -38,7 +38,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .._validation import as_array, as_float, check_instance
-from ..exceptions import DegenerateFitError, InputError
+from ..exceptions import DegenerateFitError, InputError, ShapeError
 from ..kinematics.angles import wrap_angle
 from .subject import Trial
 
@@ -99,10 +99,28 @@ def start_end(
 ) -> tuple[float, float]:
     """Start and end posture of one trial [rad] (circular means over the windows).
 
+    Args:
+        trial: the trial (its ``time`` [s], shape ``(frames,)``).
+        swivel: the trial's swivel angles [rad], shape ``(frames,)``, NaN where
+            undefined.
+        window: length of the start and end windows [s].
+
     NaN samples are ignored; a window with no finite sample gives NaN.
+
+    Raises:
+        InputError: ``trial`` is not a :class:`Trial`, or ``window`` not > 0.
+        ShapeError: ``swivel`` does not have one value per frame of the trial.
     """
+    check_instance(trial, "trial", Trial)
     window = as_float(window, "window", low=0.0, low_open=True, unit="s")
     t = trial.time
+    phi = as_array(swivel, "swivel", finite=False)
+    if phi.shape != t.shape:
+        raise ShapeError(
+            f"swivel must have one angle per frame of the trial, shape {t.shape}, "
+            f"got shape {phi.shape}.",
+            argument="swivel",
+        )
     first = t <= t[0] + window + 1e-12
     last = t >= t[-1] - window - 1e-12
 
@@ -110,7 +128,7 @@ def start_end(
         x = x[np.isfinite(x)]
         return float(np.arctan2(np.sin(x).mean(), np.cos(x).mean())) if x.size else math.nan
 
-    return cmean(np.asarray(swivel)[first]), cmean(np.asarray(swivel)[last])
+    return cmean(phi[first]), cmean(phi[last])
 
 
 @dataclass(frozen=True)

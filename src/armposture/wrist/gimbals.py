@@ -24,7 +24,7 @@ from __future__ import annotations
 import numpy as np
 
 from .._validation import as_array, check_tolerance
-from ..exceptions import SingularConfigurationError
+from ..exceptions import ShapeError, SingularConfigurationError
 from .rotations import check_matrix
 
 __all__ = [
@@ -40,6 +40,21 @@ __all__ = [
     "fick_rotvec",
     "helmholtz_rotvec",
 ]
+
+
+def _angles(**named) -> list[np.ndarray]:
+    """The angle arrays (finite float64), checked to broadcast together."""
+    arrays = [as_array(value, name) for name, value in named.items()]
+    try:
+        np.broadcast_shapes(*(a.shape for a in arrays))
+    except ValueError:
+        shapes = ", ".join(f"{n} {a.shape}" for n, a in zip(named, arrays, strict=True))
+        raise ShapeError(
+            f"the angle arrays must broadcast together (one angle per sample, or a "
+            f"single angle for all), got {shapes}.",
+            argument=next(iter(named)),
+        ) from None
+    return arrays
 
 
 def _elementary(theta, i: int, j: int, name: str = "theta") -> np.ndarray:
@@ -79,7 +94,11 @@ def fick_matrix(theta_v, theta_h) -> np.ndarray:
 
     Returns:
         Rotation matrices, shape ``(..., 3, 3)``.
+
+    Raises:
+        ShapeError: the angle arrays do not broadcast together.
     """
+    theta_v, theta_h = _angles(theta_v=theta_v, theta_h=theta_h)
     return _elementary(theta_v, 0, 1, "theta_v") @ _elementary(theta_h, 2, 0, "theta_h")
 
 
@@ -92,7 +111,11 @@ def helmholtz_matrix(theta_v, theta_h) -> np.ndarray:
 
     Returns:
         Rotation matrices, shape ``(..., 3, 3)``.
+
+    Raises:
+        ShapeError: the angle arrays do not broadcast together.
     """
+    theta_v, theta_h = _angles(theta_v=theta_v, theta_h=theta_h)
     return _elementary(theta_h, 2, 0, "theta_h") @ _elementary(theta_v, 0, 1, "theta_v")
 
 
@@ -107,10 +130,12 @@ def fick_rotvec(theta_v, theta_h) -> np.ndarray:
 
     Returns:
         Rotation vectors, shape ``(..., 3)``.
+
+    Raises:
+        ShapeError: the angle arrays do not broadcast together.
     """
-    tv = np.tan(as_array(theta_v, "theta_v") / 2.0)
-    th = np.tan(as_array(theta_h, "theta_h") / 2.0)
-    tv, th = np.broadcast_arrays(tv, th)
+    theta_v, theta_h = _angles(theta_v=theta_v, theta_h=theta_h)
+    tv, th = np.broadcast_arrays(np.tan(theta_v / 2.0), np.tan(theta_h / 2.0))
     return np.stack([-tv * th, th, tv], axis=-1)
 
 
@@ -123,10 +148,12 @@ def helmholtz_rotvec(theta_v, theta_h) -> np.ndarray:
 
     Returns:
         Rotation vectors, shape ``(..., 3)``; ``r_x = +r_y r_z`` (eq 7).
+
+    Raises:
+        ShapeError: the angle arrays do not broadcast together.
     """
-    tv = np.tan(as_array(theta_v, "theta_v") / 2.0)
-    th = np.tan(as_array(theta_h, "theta_h") / 2.0)
-    tv, th = np.broadcast_arrays(tv, th)
+    theta_v, theta_h = _angles(theta_v=theta_v, theta_h=theta_h)
+    tv, th = np.broadcast_arrays(np.tan(theta_v / 2.0), np.tan(theta_h / 2.0))
     return np.stack([tv * th, th, tv], axis=-1)
 
 
@@ -178,7 +205,11 @@ def robot_matrix(q_ps, q_aa, q_fe) -> np.ndarray:
 
     Returns:
         Rotation matrices, shape ``(..., 3, 3)``.
+
+    Raises:
+        ShapeError: the angle arrays do not broadcast together.
     """
+    q_ps, q_aa, q_fe = _angles(q_ps=q_ps, q_aa=q_aa, q_fe=q_fe)
     return (
         _elementary(q_ps, 1, 2, "q_ps")
         @ _elementary(q_aa, 2, 0, "q_aa")
