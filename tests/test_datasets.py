@@ -53,3 +53,17 @@ def test_unavailable_offline_is_clear(tmp_path, monkeypatch):
         datasets.fetch("tennis_serve", folder=tmp_path, download=False)
     with pytest.raises(InputError, match="available"):
         datasets.fetch("nope")
+
+
+def test_an_explicit_data_folder_is_used_as_given_by_every_lookup(tmp_path, monkeypatch):
+    # ARMPOSTURE_DATA names an empty folder: neither lookup falls back to ../shared/data.
+    empty = tmp_path / "empty"
+    empty.mkdir()
+    monkeypatch.setenv(datasets.ENV_VAR, str(empty))
+    assert datasets.data_folder() == empty
+    assert datasets.ue_adl_folder() is None
+    (empty / "ue_adl").mkdir()
+    assert datasets.ue_adl_folder() == empty / "ue_adl"
+    monkeypatch.setenv(datasets.ENV_VAR, str(tmp_path / "missing"))
+    assert datasets.data_folder() == tmp_path / "missing"
+    assert datasets.ue_adl_folder() is None

@@ -129,9 +129,11 @@ def local_folder() -> Path | None:
 def data_folder() -> Path | None:
     """The folder of the real recordings, as the rest of the library finds it.
 
-    ``$ARMPOSTURE_DATA`` when set; otherwise ``../shared/data`` next to the working
-    directory or next to the repository (the folder beside the one holding ``src/``),
-    the first that exists. None when none does.
+    ``$ARMPOSTURE_DATA`` when set, used as given (no fallback, even when it does
+    not exist or is empty: an explicit choice is never overridden); otherwise
+    ``../shared/data`` next to the working directory or next to the repository (the
+    folder beside the one holding ``src/``), the first that exists. None when none
+    does. :func:`ue_adl_folder` and :func:`fetch` follow the same rule.
     """
     env = local_folder()
     if env is not None:
@@ -237,19 +239,17 @@ UE_ADL_URL = f"https://raw.githubusercontent.com/{UE_ADL_REPOSITORY}/{UE_ADL_COM
 
 
 def ue_adl_folder() -> Path | None:
-    """The local UE-ADL folder: ``$ARMPOSTURE_DATA/ue_adl`` or ``../shared/data/ue_adl``.
+    """The local UE-ADL folder: ``ue_adl/`` in the data folder (:func:`data_folder`).
 
-    ``../shared/data`` is looked for relative to the working directory and to the
-    repository (the folder beside the one holding ``src/``). None when absent.
+    The same rule as :func:`data_folder`: ``$ARMPOSTURE_DATA/ue_adl`` when the
+    variable is set (used as given, no fallback), otherwise ``../shared/data/ue_adl``.
+    None when that folder does not exist.
     """
-    env = local_folder()
-    candidates = [env / "ue_adl"] if env is not None else []
-    candidates += [Path.cwd().parent / "shared" / "data" / "ue_adl",
-                   Path(__file__).resolve().parents[3] / "shared" / "data" / "ue_adl"]
-    for c in candidates:
-        if c.is_dir():
-            return c
-    return None
+    root = data_folder()
+    if root is None:
+        return None
+    folder = root / "ue_adl"
+    return folder if folder.is_dir() else None
 
 
 def read_manifest(path: str | os.PathLike[str]) -> dict[str, tuple[int, str]]:

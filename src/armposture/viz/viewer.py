@@ -731,6 +731,10 @@ class ArmViewer:
             play: start playing at once.
             elbow_circle: animate the elbow circle of each posture.
             manipulability: animate the manipulability ellipsoid of each posture.
+
+        Raises:
+            ShapeError: a trajectory not of shape ``(frames, nq)`` with ``frames >= 1``,
+                or trajectories with different numbers of frames.
         """
         from meshcat.animation import Animation
 
@@ -743,6 +747,10 @@ class ArmViewer:
         lengths = {v.shape[0] for v in trajs.values() if v.ndim == 2}
         if not trajs or any(v.ndim != 2 for v in trajs.values()) or len(lengths) != 1:
             raise ShapeError("trajectories must be (frames, nq) arrays with equal frames")
+        if 0 in lengths:
+            raise ShapeError("trajectories must hold at least one frame each, got (0, nq) "
+                             "arrays; draw a single posture with add_posture.",
+                             argument="trajectories")
         if not fps > 0:
             raise InputError(f"fps must be positive, got {fps}")
         self._moving.update(trajs)  # their labels show no swivel value (it changes)
