@@ -46,6 +46,24 @@ def test_report_section_quick(tmp_path):
     assert ("NOT within" in row.note) == (abs(ms["peak_3dof"]["mean"] + 5.6058) > 15)
     assert (tmp_path / "wrist_coupling_sensitivity.csv").is_file()
     assert (tmp_path / "wrist_coupling_sensitivity.png") in [f for f, _ in sec.figures]
+    # The rows over seeds: the first seed is the study's own run, the next ones differ,
+    # and no row of a random draw is left at one seed in a quick run.
+    cgs, pis = res["clock_game_seeds"], res["perceived_inertia_seeds"]
+    assert cgs["seeds"] == pis["seeds"] == [0, 1, 2]
+    for name in ("hand-held", "MO"):
+        for k in ("C4_abs_mean", "C6_abs_mean"):
+            assert cgs[name][k][0] == res["clock_game"][name][k]
+            assert len(set(cgs[name][k])) == 3
+    assert pis["FC3"][0] == res["perceived_inertia"]["FC3"]["simulated"]
+    assert len(set(pis["FC3"])) == 3
+    assert res["kw_sensitivity_seeds"]["MO"][0] == res["kw_sensitivity"]["MO"]
+    cells = {(c["condition"], c["column"]): c["model"] for c in res["table_I_cells"]}
+    for (cond, col), model in cells.items():
+        per_seed = res["table_I_cells_seeds"][f"{cond}_{col}"]
+        assert len(per_seed) >= 3 and per_seed[0] == pytest.approx(model, rel=1e-12)
+    assert all(r["seeds"] == 3 for r in res["recovery_robustness"])
+    from armposture.report.section import ONE_SEED
+    assert [c.quantity for c in sec.comparisons if c.spread == ONE_SEED] == []
     # docs/wrist.md shows the clock-game numbers, which --quick does not change.
     doc = (ROOT / "docs" / "wrist.md").read_text()
     for cond in ("hand-held", "MO", "GC", "FC3"):

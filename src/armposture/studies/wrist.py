@@ -112,6 +112,11 @@ FIGURE_CAPTIONS: dict[str, str] = {
 #: study's seed on).
 N_TABLE_I_SEEDS = 4
 
+#: Seeds of the rows whose spread over seeds the study adds at a small cost (the clock
+#: game's |C4|, |C6|, the perceived inertia, the recovery robustness, the K_w curve and,
+#: in quick runs, the force-control cells of Table I), from the study's seed on.
+N_SPREAD_SEEDS = 3
+
 
 #: The real recordings the study reads, relative to the data folder.
 REAL_RECORDINGS = ("kineticstoolkit/kinematics_racing_propulsion.c3d", "rotations/drill.csv")
@@ -303,6 +308,24 @@ def run_study(
             d.append(np.sqrt(np.mean(diff**2)))
         summary[name]["surface_distance_from_hand_held_deg"] = float(np.degrees(np.mean(d)))
     res["clock_game"] = summary
+    # |C4|, |C6| hand-held and motors off over seeds: the same draws the loop above makes
+    # for a seed (default_rng([seed, subject, condition])), for those two conditions only.
+    spread_seeds = list(range(seed, seed + N_SPREAD_SEEDS))
+    res["clock_game_seeds"] = {"seeds": spread_seeds, **{
+        name: {"C4_abs_mean": [summary[name]["C4_abs_mean"]],
+               "C6_abs_mean": [summary[name]["C6_abs_mean"]]} for name in ("hand-held", "MO")}}
+    for s in spread_seeds[1:]:
+        for name in ("hand-held", "MO"):
+            c46 = []
+            for si, subj in enumerate(PAPER_LIKE_SUBJECTS):
+                sim = simulate_trials(
+                    subj, np.random.default_rng([s, si, list(conds).index(name)]),
+                    robot_stiffness=k_r[name],
+                    game=ClockGame(rate=100.0 if name == "hand-held" else 200.0))
+                c46.append(fit_donders(sim["rotvec"]).coefficients[:, [3, 5]])
+            c46_abs = np.abs(np.concatenate(c46)).mean(axis=0)
+            res["clock_game_seeds"][name]["C4_abs_mean"].append(float(c46_abs[0]))
+            res["clock_game_seeds"][name]["C6_abs_mean"].append(float(c46_abs[1]))
 
     # 3. Identification.
     _note(progress, "wrist: parameter recovery of the simulated PS axis (truth: paper values)")
@@ -350,7 +373,7 @@ def run_study(
     cases = ROBUSTNESS_CASES if not quick else {
         k: ROBUSTNESS_CASES[k] for k in list(ROBUSTNESS_CASES)[:1] + [
             "delay 3 samples, correction assumes 1", "Coulomb 0.1 N m (not modelled)"]}
-    rob = recovery_robustness((seed,) if quick else (seed, seed + 1, seed + 2), cases=cases,
+    rob = recovery_robustness(tuple(spread_seeds), cases=cases,
                               n_trials=2 if quick else 5, duration=5.0 if quick else 10.0)
     res["recovery_robustness"] = rob
     names = ("gravity", "damping", "damping_raw", "inertia", "offset")
@@ -365,15 +388,9 @@ def run_study(
     # 4. Perceived inertia under force control.
     _note(progress, "wrist: perceived inertia under force control")
     pi_rows = []
+    n_tests, test_duration = (1, 5.0) if quick else (5, 10.0)
     for cond in TABLE_I_CONDITIONS[2:]:
-        fits = []
-        for k in range(1 if quick else 5):
-            sim = simulate_backdriven_test(
-                np.random.default_rng([seed, 200, k]), cond, estimates=ident.parameters,
-                duration=5.0 if quick else 10.0,
-            )
-            _, qd, qdd, tau = filtered_derivatives(sim.q_measured, sim.tau_sensed, 200.0)
-            fits.append(fit_inertia_friction(tau[200:-200], qd[200:-200], qdd[200:-200]))
+        fits = _backdriven_fits(seed, cond, ident.parameters, n_tests, test_duration)
         B = float(np.mean([f.inertia for f in fits]))
         B_sd = float(np.std([f.inertia for f in fits], ddof=1)) if len(fits) > 1 else 0.0
         if cond.force_gain is None:  # TABLE_I_CONDITIONS[2:] are the force-control ones
@@ -387,6 +404,15 @@ def run_study(
                "damping": r[5], "reduction_pct": r[6], "simulated_sd": r[7], "tests": r[8]}
         for r in pi_rows
     }
+    # FC3 (the row the report compares) over seeds, each seed with its own recovered
+    # estimates (the identification's seeds above).
+    fc3 = next(c for c in TABLE_I_CONDITIONS if c.name == "FC3")
+    res["perceived_inertia_seeds"] = {
+        "seeds": spread_seeds, "tests_per_seed": n_tests,
+        "FC3": [res["perceived_inertia"]["FC3"]["simulated"], *(
+            float(np.mean([f.inertia for f in _backdriven_fits(
+                s, fc3, others[s - seed - 1].parameters, n_tests, test_duration)]))
+            for s in spread_seeds[1:])]}
     files["wrist_perceived_inertia.csv"] = _csv_text(
         ["condition", "K_P", "theory_eq3", "simulated", "deviation_pct", "perceived_damping",
          "change_vs_B_PS_pct", "simulated_sd_over_tests", "tests"], pi_rows,
@@ -439,6 +465,16 @@ def run_study(
         **{f"{cond}_{col}": [float(x) for x in cs.cell(cond, col)[:, a, b]]
            for cond in cs.conditions for col in ("peak_ps", "peak_3dof", "mean_ps",
                                                  "mean_3dof")}}
+    if quick:  # the quick sensitivity runs MO and GC only: the FC cells from the next seeds
+        fc = tuple(c for c in TABLE_I_CONDITIONS if c.name not in cs.conditions)
+        cs_fc = coupling_sensitivity(spread_seeds[1:], scales=(0.1,), levers=(0.1,),
+                                     holds=("moment",), conditions=fc, n_pairs=1, n_targets=4)
+        first = {(c.condition, c.column): c.model for c in cells}
+        res["table_I_cells_seeds"].update({
+            f"{cond}_{col}": [float(first[(cond, col)]),
+                              *(float(x) for x in cs_fc.cell(cond, col)[:, 0, 0])]
+            for cond in cs_fc.conditions for col in ("peak_ps", "peak_3dof", "mean_ps",
+                                                     "mean_3dof")})
     files["wrist_table_I_mo_to_gc_seeds.csv"] = _csv_text(
         ["seed", "peak_3dof_change_pct", "mean_3dof_change_pct", "paper_peak_3dof_pct",
          "paper_mean_3dof_pct", "quick"],
@@ -459,6 +495,12 @@ def run_study(
     sens = twist_sensitivity(kw_values, {n: k_r[n] for n in ("hand-held", "MO", "GC", "FC3")},
                              seed=seed, n_trials=2 if quick else 4)
     res["kw_sensitivity"] = {k: np.asarray(v).tolist() for k, v in sens.items()}
+    # the motors-off curve over seeds (the next seeds run MO alone, so their draws are
+    # default_rng([seed, subject, 0]))
+    res["kw_sensitivity_seeds"] = {"seeds": spread_seeds, "MO": [sens["MO"].tolist(), *(
+        twist_sensitivity(kw_values, {"MO": k_r["MO"]}, seed=s,
+                          n_trials=2 if quick else 4)["MO"].tolist()
+        for s in spread_seeds[1:])]}
     files["wrist_kw_sensitivity.csv"] = _csv_text(
         ["K_w [N m/rad]", "C5 hand-held", "C5 MO", "C5 GC", "C5 FC3", "K_r/K_w MO"],
         [[float(kw), float(sens["hand-held"][i]), float(sens["MO"][i]), float(sens["GC"][i]),
@@ -500,6 +542,21 @@ def run_study(
         _note(progress, "wrist: figures")
         res["figures"] = _figures(out, sessions, summary, res)
     return res
+
+
+def _backdriven_fits(seed: int, cond, estimates, n_tests: int, duration: float) -> list:
+    """Inertia-friction fits of ``n_tests`` simulated back-driving tests under ``cond``.
+
+    Test ``k`` draws from ``default_rng([seed, 200, k])``; ``estimates`` are the
+    controller's (recovered) PS parameters; ``duration`` [s] is each test's length.
+    """
+    fits = []
+    for k in range(n_tests):
+        sim = simulate_backdriven_test(np.random.default_rng([seed, 200, k]), cond,
+                                       estimates=estimates, duration=duration)
+        _, qd, qdd, tau = filtered_derivatives(sim.q_measured, sim.tau_sensed, 200.0)
+        fits.append(fit_inertia_friction(tau[200:-200], qd[200:-200], qdd[200:-200]))
+    return fits
 
 
 def _trial_range(summary: dict) -> str:
@@ -804,6 +861,11 @@ def report_section(out_dir: Path, *, quick: bool, progress: Progress | None = No
     seed_errors = {k: 100 * (np.mean(seeds_id[k]) / v - 1) for k, v in (
         ("g_PS", PAPER_PS_AXIS.gravity), ("b_PS", PAPER_PS_AXIS.damping),
         ("B_PS", PAPER_PS_AXIS.inertia))}
+    cgs = res["clock_game_seeds"]
+    c46_ours, c46_spread = over_seeds(
+        np.transpose([cgs["MO"]["C4_abs_mean"], cgs["MO"]["C6_abs_mean"]]), digits=3)
+    pis = res["perceived_inertia_seeds"]
+    pi_ours, pi_spread = over_seeds(pis["FC3"], digits=5)
     comps = [
         Comparison("C5 of the Fick gimbal", round(res["fick_C5"], 12), -0.5, "",
                    "exact: eq 7 of the Fick gimbal", "000 eq 7"),
@@ -816,9 +878,10 @@ def report_section(out_dir: Path, *, quick: bool, progress: Progress | None = No
                    "", "loading model of armposture.wrist.clock_game", "000 Fig 6",
                    _trial_range(cg["MO"])),
         Comparison("mean |C4|, |C6| per trial, robot motors off",
-                   f"{cg['MO']['C4_abs_mean']:.3f}, {cg['MO']['C6_abs_mean']:.3f}", "small", "",
-                   f"hand-held: {cg['hand-held']['C4_abs_mean']:.3f}, "
-                   f"{cg['hand-held']['C6_abs_mean']:.3f}", "000 section V", ONE_SEED),
+                   c46_ours, "small", "",
+                   f"hand-held: {np.mean(cgs['hand-held']['C4_abs_mean']):.3f} / "
+                   f"{np.mean(cgs['hand-held']['C6_abs_mean']):.3f} (mean over "
+                   f"{len(cgs['seeds'])} seeds)", "000 section V", c46_spread),
         Comparison("g_PS recovered from simulated tests (simulated truth = paper value)",
                    g_ours, 2.254, "N m",
                    f"{seed_errors['g_PS']:+.1f} % on the mean over {n_id} seeds: parameter "
@@ -837,14 +900,16 @@ def report_section(out_dir: Path, *, quick: bool, progress: Progress | None = No
                    "which the constant term of eq 7 cannot tell from tau_0: the recovered "
                    "tau_0 is 0.219 plus that offset, so it scatters by about 0.05 N m between "
                    "seeds", "001 III-C", t0_spread),
-        Comparison("perceived inertia, K_P = 250", round(pi["simulated"], 5), 0.0037, "kg m^2",
+        Comparison("perceived inertia, K_P = 250", pi_ours, 0.0037, "kg m^2",
                    f"eq 3 (continuous time) gives {pi['theory']:.5f}, above the paper's "
                    "measurement already; the simulated sampled loop (200 Hz, one sample of "
                    "controller delay) adds about 5 % to eq 3, so the model cannot reach the "
-                   f"paper's lower value (change {pi['reduction_pct']:+.0f} %, paper -70 %)",
-                   "001 IV-A",
-                   f"± {pi['simulated_sd']:.5f} (SD over {pi['tests']} simulated back-driving "
-                   "tests)" if pi["tests"] > 1 else ONE_SEED),
+                   f"paper's lower value (change {pi['reduction_pct']:+.0f} % at the first "
+                   f"seed, paper -70 %); each seed's value is the mean of {pis['tests_per_seed']} "
+                   "simulated back-driving test(s) under the controller estimates recovered at "
+                   "that seed" + (f" (SD over the first seed's tests {pi['simulated_sd']:.5f})"
+                                  if pi["tests"] > 1 else ""),
+                   "001 IV-A", pi_spread),
     ]
     cells_seeds = res["table_I_cells_seeds"]
     for c in res["table_I_cells"]:
@@ -915,12 +980,20 @@ def report_section(out_dir: Path, *, quick: bool, progress: Progress | None = No
             f"{why}; mean over {r['seeds']} seed(s); raw b {r['damping_raw_error_pct']:+.1f} %",
             "001 III (method)", spread))
     sens = res["kw_sensitivity"]
+    kws = np.asarray(res["kw_sensitivity_seeds"]["MO"])  # (seeds, K_w values)
     comps.append(Comparison(
         "C5 with the motors off against the free K_w",
-        ", ".join(f"{k:g}: {v:+.2f}" for k, v in zip(sens["K_w"], sens["MO"], strict=True)),
+        ", ".join(f"{k:g}: {v:+.2f}" for k, v in zip(sens["K_w"], kws.mean(axis=0),
+                                                       strict=True)),
         "> 0, near +1/2", "",
-        "Helmholtz-like by construction (q_PS = 0 is Helmholtz); K_w = 0.3 is our choice",
-        "000 Fig 6", ONE_SEED))
+        "Helmholtz-like by construction (q_PS = 0 is Helmholtz); K_w = 0.3 is our choice; "
+        f"mean over {kws.shape[0]} seeds",
+        "000 Fig 6",
+        ", ".join(f"{k:g}: ± {v:.2f}" for k, v in zip(sens["K_w"], kws.std(axis=0, ddof=1),
+                                                       strict=True))
+        + f" (SD over {kws.shape[0]} seeds; min to max "
+        + ", ".join(f"{k:g}: {lo:+.2f} to {hi:+.2f}" for k, lo, hi in zip(
+            sens["K_w"], kws.min(axis=0), kws.max(axis=0), strict=True)) + ")"))
     real = res.get("real_data") or {}
     if "racing" in real:
         rc = real["racing"]
@@ -952,6 +1025,11 @@ def report_section(out_dir: Path, *, quick: bool, progress: Progress | None = No
         **{f"{k}_seed_mean": float(np.mean(v)) for k, v in seeds_id.items() if k != "seeds"},
         **{f"table_I_{k}_seed_mean": float(np.mean(v)) for k, v in cells_seeds.items()
            if k != "seeds"},
+        "perceived_inertia_FC3_seed_mean": float(np.mean(pis["FC3"])),
+        "perceived_inertia_FC3_seed_sd": float(np.std(pis["FC3"], ddof=1)),
+        **{f"MO_{k}_seed_{stat}": float(f(cgs["MO"][k]))
+           for k in ("C4_abs_mean", "C6_abs_mean")
+           for stat, f in (("mean", np.mean), ("sd", lambda v: np.std(v, ddof=1)))},
     }
     return Section(
         key="wrist",
