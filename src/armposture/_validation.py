@@ -492,9 +492,9 @@ def side_sign(side: str) -> float:
     Raises:
         InputError: for any other value.
     """
-    if side == "right":
+    if isinstance(side, str) and side == "right":
         return 1.0
-    if side == "left":
+    if isinstance(side, str) and side == "left":
         return -1.0
     raise InputError(f"side must be 'right' or 'left', got {side!r}.")
 
@@ -528,7 +528,8 @@ def _as_list(value: Any, name: str, what: str, *, empty: bool) -> list[Any]:
     """A list, tuple or 1-d array as a list (not text, not a mapping, not a scalar)."""
     if value is None:
         raise InputError(f"{name} is None; pass a list of {what}.")
-    if isinstance(value, str | bytes | Mapping) or not isinstance(value, Sequence | np.ndarray):
+    if isinstance(value, str | bytes | Mapping) or not isinstance(value, Sequence | np.ndarray) or (
+            isinstance(value, np.ndarray) and value.ndim == 0):
         raise InputError(f"{name} must be a list of {what}, got {_what(value)}.")
     items = list(value)
     if not items and not empty:

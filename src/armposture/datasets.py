@@ -178,7 +178,7 @@ def fetch(
     """
     sample = _sample(name)
     tried: list[str] = []
-    folder = Path(folder) if folder is not None else data_folder()
+    folder = as_path(folder, "folder") if folder is not None else data_folder()
     if folder is not None:
         candidate = folder / sample.path
         if candidate.is_file():

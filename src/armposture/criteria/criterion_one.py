@@ -86,7 +86,7 @@ TARGET_TOLERANCE = 1e-9
 
 
 def _check_elbow(elbow: str) -> str:
-    if elbow not in ELBOW_CHOICES:
+    if not isinstance(elbow, str) or elbow not in ELBOW_CHOICES:
         raise InputError(f"elbow must be one of {', '.join(ELBOW_CHOICES)}, got {elbow!r}.")
     return elbow
 
@@ -272,16 +272,22 @@ def criterion_one_scalar(
         ok = f.d > 1e-9 * scale and f.u_norm > 1e-9
     except ZeroDivisionError:
         ok = False
+    except (IndexError, TypeError, ValueError):  # reference is not three numbers
+        criterion_one(shoulder, wrist, target, reference, elbow=elbow)
+        raise ShapeError(f"reference must be a unit 3-tuple of floats, got {reference!r}.",
+                         argument="reference") from None
     if not ok:  # the batch check raises the specific error
         criterion_one(shoulder, wrist, target, reference, elbow=elbow)
     if upper_arm_length is not None or forearm_length is not None:
         _check_reach(f.d, upper_arm_length, forearm_length)
+    if not isinstance(elbow, str):
+        _check_elbow(elbow)
     wm = (wx, wy, wz, tx, ty, tz)
     cf = closed_form_kernel(SCALAR, f, *wm, sign=-1.0 if elbow == "toward_target" else 1.0)
     if not math.hypot(cf.fu, cf.fv) > TARGET_TOLERANCE * scale:
         _check_target(np.asarray(cf.fu), np.asarray(cf.fv), np.asarray(cf.gx),
                       np.asarray(cf.gy), np.asarray(cf.gz), scale)
-    if elbow in ("away_from_target", "toward_target"):
+    if isinstance(elbow, str) and elbow in ("away_from_target", "toward_target"):
         return float(cf.phi)
     _check_elbow(elbow)
     if _mirror(f, cf.gx, cf.gy, cf.gz, upper_arm_length, forearm_length):
@@ -453,7 +459,7 @@ def criterion_one_brute_force(
             target at the wrist or on the shoulder-wrist line (as :func:`criterion_one`).
         JointLimitError: ``feasible_only`` and no feasible grid angle.
     """
-    from .._validation import check_instance
+    from .._validation import as_flag, check_instance
     from ..exceptions import JointLimitError
     from ..kinematics import Arm as ArmClass
     from .swivel_fan import SwivelFan
@@ -464,9 +470,11 @@ def criterion_one_brute_force(
         resolution = cfg.resolution if resolution is None else resolution
         jacobian = cfg.jacobian if jacobian is None else jacobian
     resolution = as_float(resolution, "resolution", unit="rad")
-    if jacobian not in JACOBIAN_CHOICES:
+    if not isinstance(jacobian, str) or jacobian not in JACOBIAN_CHOICES:
         raise InputError(f"jacobian must be one of {', '.join(JACOBIAN_CHOICES)}, "
-                         f"got {jacobian!r}.")
+                         f"got {jacobian!r}.", argument="jacobian")
+    absolute = as_flag(absolute, "absolute")
+    feasible_only = as_flag(feasible_only, "feasible_only")
     if not (0.0 < resolution <= math.pi / 4):
         raise InputError(f"resolution must be in (0, pi/4] rad, got {resolution!r}.")
     w, m = as_broadcast_vectors(wrist=wrist, target=target)

@@ -14,8 +14,8 @@ from typing import Any
 
 import numpy as np
 
-from .._validation import as_array, as_float
-from ..exceptions import DegenerateFitError, InputError, ShapeError, TrajectoryError
+from .._validation import as_array, as_float, as_int
+from ..exceptions import DegenerateFitError, ShapeError, TrajectoryError
 
 #: Fewest samples accepted for a closed trajectory (per whole recording).
 MIN_FRAMES = 16
@@ -187,9 +187,7 @@ def check_closed(
     if cycles is None:
         cycles = count_cycles(t, v, span)
     else:
-        if int(cycles) != cycles or cycles < 1:
-            raise InputError(f"cycles must be a positive integer, got {cycles!r}.")
-        cycles = int(cycles)
+        cycles = as_int(cycles, "cycles", low=1)
         if t.shape[0] < 4 * cycles:
             raise TrajectoryError(
                 f"{t.shape[0]} samples for {cycles} cycles: at least 4 per cycle are needed."

@@ -617,8 +617,8 @@ def joint_trajectory(
 
     check_instance(arm, "arm", Arm)
     check_instance(params, "params", SinusoidParameters)
-    chosen = side or arm.side or "right"
-    if chosen not in ("right", "left"):
+    chosen = (arm.side or "right") if side is None or (isinstance(side, str) and not side) else side
+    if not isinstance(chosen, str) or chosen not in ("right", "left"):
         raise InputError(f"side must be 'right' or 'left', got {chosen!r}.")
     side = "right" if chosen == "right" else "left"
     if params.shape != ():

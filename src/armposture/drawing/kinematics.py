@@ -162,7 +162,7 @@ def velocity_acceleration(
         TrajectoryError: too short, time not increasing; for ``"spectral"`` also not
             closed or not uniformly sampled.
     """
-    if method not in ("auto", "spectral", "gradient"):
+    if not isinstance(method, str) or method not in ("auto", "spectral", "gradient"):
         raise InputError(f"method must be 'auto', 'spectral' or 'gradient', got {method!r}.")
     t, p = check_time_values(time, positions, "positions", 3)
     if method != "gradient":

@@ -219,7 +219,7 @@ def plane_of_motion(
         ...                                         plane.slant)]
         [0.0, 0.0, -90.0]
     """
-    if frame not in ("base", "st"):
+    if not isinstance(frame, str) or frame not in ("base", "st"):
         raise InputError(f"frame must be 'base' or 'st', got {frame!r}.")
     closed = check_closed(time, positions, cycles=cycles, closure_tolerance=closure_tolerance)
     p_in = closed.values

@@ -230,10 +230,11 @@ def simulate(
     Args:
         ranges: ranges of the random means and amplitudes (default
             :data:`PAPER_RANGES_DEG`).
-        draws: random combinations of means and amplitudes (100 in the paper).
+        draws: random combinations of means and amplitudes (100 in the paper; at
+            most 100000).
         seed: seed of the random draws.
         step_deg: phase step [deg] (15 in the paper: 24 values of each lag).
-        samples: samples per cycle (32 resolves every harmonic that matters for
+        samples: samples per cycle, 8 to 4096 (32 resolves every harmonic that matters for
             amplitudes up to 35 degrees).
         upper_arm_length: l1 (equal to l2 in the paper; the angles do not depend on
             the common scale) [m].
@@ -247,8 +248,8 @@ def simulate(
             seed or length out of range.
     """
     ranges = RandomRanges() if ranges is None else check_instance(ranges, "ranges", RandomRanges)
-    samples = as_int(samples, "samples", low=8)
-    draws = as_int(draws, "draws", low=1)
+    samples = as_int(samples, "samples", low=8, high=4096)
+    draws = as_int(draws, "draws", low=1, high=100_000)
     seed = as_int(seed, "seed", low=0)
     step_deg = as_float(step_deg, "step_deg", low=0.1, high=360.0, unit="deg")
     upper_arm_length = as_float(upper_arm_length, "upper_arm_length", low=0.0,

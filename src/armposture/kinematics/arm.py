@@ -31,7 +31,7 @@ from typing import Any
 
 import numpy as np
 
-from .._validation import as_array, as_choice, as_text, as_vectors
+from .._validation import as_array, as_choice, as_path, as_text, as_vectors
 from ..exceptions import (
     InputError,
     JointLimitError,
@@ -827,7 +827,7 @@ def load_arm(
 
     if urdf_path is None:
         raise InputError("urdf_path is None; pass the path of a URDF file.")
-    path = Path(urdf_path)
+    path = as_path(urdf_path, "urdf_path")
     if not path.is_file():
         raise DataFileError(f"URDF file not found: {path}")
     check_urdf_physics(path.read_text(encoding="utf-8", errors="replace"), str(path))
@@ -838,6 +838,12 @@ def load_arm(
     return Arm(model, shoulder_frame=shoulder_frame, elbow_frame=elbow_frame,
                wrist_frame=wrist_frame, hand_frame=hand_frame, reference=reference,
                locked_configuration=locked_configuration)
+
+
+def _is_number(value: Any, number: float) -> bool:
+    """``value == number`` for a real number; False for arrays, text and None."""
+    return isinstance(value, int | float | np.floating | np.integer) and not isinstance(
+        value, bool) and value == number
 
 
 def load_exo_ul7(
@@ -871,8 +877,9 @@ def load_exo_ul7(
 
     if not isinstance(side, str) or side not in ("right", "left"):
         raise InputError(f"side must be 'right' or 'left', got {side!r}.", argument="side")
-    default = (body_mass == 75.0 and height == 1.75 and upper_arm_length is None
-               and forearm_length is None and sex == "male")
+    default = (_is_number(body_mass, 75.0) and _is_number(height, 1.75)
+               and upper_arm_length is None and forearm_length is None
+               and isinstance(sex, str) and sex == "male")
     if default:
         model = pin.buildModelFromUrdf(str(exo.default_urdf_path(side)))
     else:

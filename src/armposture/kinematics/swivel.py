@@ -36,7 +36,7 @@ from typing import Any, Literal, NamedTuple, overload
 
 import numpy as np
 
-from .._validation import as_array, as_broadcast_vectors, as_float, as_vectors
+from .._validation import as_array, as_broadcast_vectors, as_flag, as_float, as_vectors
 from ..conventions import SWIVEL_REFERENCE
 from ..exceptions import InputError, SingularConfigurationError
 from .reach import check_reach, first_index
@@ -306,6 +306,7 @@ def swivel_angle(
         >>> float(armposture.swivel_angle([0, 0, 0], [0.0, 0.1, -0.25], [0, 0.5, 0]))
         0.0
     """
+    return_degenerate = as_flag(return_degenerate, "return_degenerate")
     s, e, w = as_broadcast_vectors(shoulder=shoulder, elbow=elbow, wrist=wrist)
     big = float(max(np.max(np.abs(s)), np.max(np.abs(e)), np.max(np.abs(w)))) if s.size else 0.0
     if big > 1e100:  # the angle is scale-invariant; products would overflow

@@ -166,7 +166,7 @@ def check_segment_length(length: object, name: str) -> float:
 
 
 def _check_sex(sex: object) -> str:
-    if sex not in SEXES:
+    if not isinstance(sex, str) or sex not in SEXES:
         raise InputError(f"sex must be 'male' or 'female' (de Leva 1996 Table 4), got {sex!r}.")
     return str(sex)
 

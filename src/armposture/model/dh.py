@@ -128,7 +128,7 @@ class ModifiedDH(NamedTuple):
 
 def check_side(side: object) -> str:
     """Return ``side`` if it is ``"right"`` or ``"left"``, else raise :class:`InputError`."""
-    if side not in SIDES:
+    if not isinstance(side, str) or side not in SIDES:
         raise InputError(f"side must be 'right' or 'left', got {side!r}.")
     return str(side)
 

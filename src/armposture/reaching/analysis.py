@@ -80,6 +80,9 @@ def analyse(trials: Sequence[Trial], swivels: dict[str, list[np.ndarray]], *,
         raise InputError("swivels must hold the 'measured' source (one array per trial), "
                          f"got the sources {sorted(swivels)}.")
     simulated = as_flag(simulated, "simulated")
+    if not isinstance(notes, list | tuple) or not all(isinstance(n, str) for n in notes):
+        raise InputError(f"notes must be a list of texts, got {type(notes).__name__} "
+                         f"{notes!r:.60}.", argument="notes")
     a = Analysis(list(trials), dict(swivels), simulated, notes=list(notes))
     a.subjects = sorted({t.subject for t in trials}, key=lambda s: (len(s), s))
     measured = swivels["measured"]

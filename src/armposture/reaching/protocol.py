@@ -47,7 +47,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .._validation import as_int, check_fields, check_instance
+from .._validation import as_int, as_number_list, check_fields, check_instance
 from ..exceptions import InputError
 
 __all__ = [
@@ -178,13 +178,16 @@ def sessions(repeats: int = 5, targets: tuple[int, ...] = PROTOCOL_TARGETS) -> l
     """The trial list: for each end target (a session), each other target x ``repeats``.
 
     Args:
-        repeats: repetitions of each start target per session (5 in the paper).
+        repeats: repetitions of each start target per session (5 in the paper; at
+            most 1000).
         targets: the targets (the eight protocol targets by default).
 
     Returns:
         ``len(targets) * (len(targets) - 1) * repeats`` trials (280), session by session.
     """
-    repeats = as_int(repeats, "repeats", low=1)
+    repeats = as_int(repeats, "repeats", low=1, high=1000)
+    targets = tuple(as_int(t, f"targets[{i}]", low=1)
+                    for i, t in enumerate(as_number_list(targets, "targets")))
     trials: list[TrialSpec] = []
     for s, end in enumerate(targets, start=1):
         starts = [t for t in targets if t != end]

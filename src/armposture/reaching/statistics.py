@@ -78,7 +78,8 @@ _MIN_VAR = math.radians(FLAT_ESTIMATE_SD_DEG) ** 2
 def _check(trials: Sequence[Trial], swivels: Sequence[np.ndarray],
            name: str = "swivels") -> None:
     for arg, value in (("trials", trials), (name, swivels)):
-        if isinstance(value, str | bytes) or not isinstance(value, Sequence | np.ndarray):
+        if isinstance(value, str | bytes) or not isinstance(value, Sequence | np.ndarray) or (
+                isinstance(value, np.ndarray) and value.ndim == 0):
             raise InputError(f"{arg} must be a list (one entry per trial), got "
                              f"{type(value).__name__} {value!r:.60}")
     for i, t in enumerate(trials):
