@@ -8,7 +8,7 @@ from typing import Any
 import numpy as np
 
 from .._validation import as_array
-from ..exceptions import NonFiniteError
+from ..exceptions import NonFiniteError, ShapeError
 
 __all__ = ["TWO_PI", "wrap_angle", "wrap_angle_closed_below", "angle_distance"]
 
@@ -86,7 +86,13 @@ def angle_distance(a: Any, b: Any) -> Any:
         r = -((-(a - b) + math.pi) % TWO_PI - math.pi)  # wrap_angle(a - b), inlined
         if r == r:
             return abs(r)
-    return abs(wrap_angle(_angles(a, "a") - _angles(b, "b")))
+    x, y = _angles(a, "a"), _angles(b, "b")
+    try:
+        d = x - y
+    except ValueError:
+        raise ShapeError(f"a {np.shape(x)} and b {np.shape(y)} must broadcast together.",
+                         argument="b") from None
+    return abs(wrap_angle(d))
 
 
 _REAL_SCALARS = (np.floating, np.integer)

@@ -662,7 +662,7 @@ class Arm:
             >>> round(float(arm.swivel(q)), 12)
             -0.5
         """
-        if limits not in ("raise", "ignore"):
+        if not isinstance(limits, str) or limits not in ("raise", "ignore"):
             raise InputError(f"limits must be 'raise' or 'ignore', got {limits!r}.",
                              argument="limits")
         hand_single = hand_rotation is None or (

@@ -174,6 +174,10 @@ def build_geometry(
         if locked_configuration is None
         else as_array(locked_configuration, "locked_configuration")
     )
+    if q0.shape != (full.nq,):
+        raise ShapeError(f"locked_configuration must have shape ({full.nq},) (the full "
+                         f"model's configuration), got shape {q0.shape}.",
+                         argument="locked_configuration")
     fdata = full.createData()
     pin.computeJointJacobians(full, fdata, q0)
     pin.framesForwardKinematics(full, fdata, q0)

@@ -42,7 +42,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from .._validation import as_array, as_float, as_int, as_text
+from .._validation import as_array, as_flag, as_float, as_int, as_text
 from ..exceptions import InputError, ModelError, ShapeError, SingularConfigurationError
 from .export import LegendEntry, SceneRecorder, render_static_html, require_meshcat, save_html
 
@@ -743,6 +743,9 @@ class ArmViewer:
                              f"joint angles, got {type(trajectories).__name__}")
         fps = as_float(fps, "fps", low=0.0, low_open=True, unit="1/s")
         repetitions = as_int(repetitions, "repetitions", low=1)
+        play = as_flag(play, "play")
+        elbow_circle = as_flag(elbow_circle, "elbow_circle")
+        manipulability = as_flag(manipulability, "manipulability")
         trajs = {k: self._check_q(v, f"trajectories[{k!r}]") for k, v in trajectories.items()}
         lengths = {v.shape[0] for v in trajs.values() if v.ndim == 2}
         if not trajs or any(v.ndim != 2 for v in trajs.values()) or len(lengths) != 1:
