@@ -238,7 +238,10 @@ def swivel_frame(
         ShapeError: ``shoulder`` and ``wrist`` do not broadcast together.
         SingularConfigurationError: the wrist at the shoulder, or ``n`` parallel to ``a``.
     """
-    s, w = as_broadcast_vectors(shoulder=shoulder, wrist=wrist)
+    s = as_vectors(shoulder, "shoulder")
+    w = as_vectors(wrist, "wrist")
+    if s.shape != w.shape:  # one sample against a batch, or shapes that do not broadcast
+        s, w = as_broadcast_vectors(shoulder=s, wrist=w)
     ax, ay, az = unit_reference(reference)
     with np.errstate(invalid="ignore", divide="ignore"):  # degenerate cases raise below
         f = frame_kernel(BATCH, s[..., 0], s[..., 1], s[..., 2], w[..., 0], w[..., 1],
