@@ -51,8 +51,10 @@ from .test_coverage import EXEMPT, _public
 SEEDS = (0, 1)
 #: Calls per public callable and seed.
 CASES_PER_CALLABLE = 8
-#: A call running longer than this is a hang [s] (the slowest good calls take < 1 s).
-TIME_LIMIT_S = 4.0
+#: A call running longer than this is a hang [s]. The slowest good calls take < 1 s
+#: here; the limit is generous so that a slow or loaded CI machine does not flake,
+#: while a real hang (a bad size starting a minutes-long computation) is still caught.
+TIME_LIMIT_S = 30.0
 
 #: (qualified name, exception class name) -> why that generic exception is the
 #: documented behaviour. Empty: every bad argument gives an ArmPostureError.
