@@ -149,6 +149,32 @@ def _flat(value: Iterable[Any]) -> Iterable[Any]:
             yield v
 
 
+def as_broadcast_arrays(**named: Any) -> list[np.ndarray]:
+    """Check several arrays (finite float64) and that they broadcast together.
+
+    Args:
+        **named: the arrays, by argument name (the names appear in messages).
+
+    Returns:
+        The float64 arrays, in the order given, not broadcast (callers broadcast).
+
+    Raises:
+        InputError, ShapeError, NonFiniteError: a malformed array (see :func:`as_array`).
+        ShapeError: the shapes do not broadcast together (``argument`` names the first).
+    """
+    arrays = [as_array(value, name) for name, value in named.items()]
+    try:
+        np.broadcast_shapes(*(a.shape for a in arrays))
+    except ValueError:
+        shapes = ", ".join(f"{n} {a.shape}" for n, a in zip(named, arrays, strict=True))
+        raise ShapeError(
+            f"the arrays must broadcast together (one value per sample, or a single "
+            f"value for all), got {shapes}.",
+            argument=next(iter(named)),
+        ) from None
+    return arrays
+
+
 def as_vectors(value: Any, name: str, size: int = 3, *, finite: bool = True) -> np.ndarray:
     """Convert to an array of shape ``(..., size)`` of float64.
 

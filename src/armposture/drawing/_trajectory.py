@@ -54,32 +54,6 @@ class Closed:
         return 2.0 * np.pi * self.cycles / self.span
 
 
-def as_broadcast_arrays(**named: Any) -> list[np.ndarray]:
-    """Check several angle arrays (finite float64) and that they broadcast together.
-
-    Args:
-        **named: the arrays, by argument name (the names appear in messages).
-
-    Returns:
-        The float64 arrays, in the order given, not broadcast (callers broadcast).
-
-    Raises:
-        InputError, ShapeError, NonFiniteError: a malformed array (see ``as_array``).
-        ShapeError: the shapes do not broadcast together.
-    """
-    arrays = [as_array(value, name) for name, value in named.items()]
-    try:
-        np.broadcast_shapes(*(a.shape for a in arrays))
-    except ValueError:
-        shapes = ", ".join(f"{n} {a.shape}" for n, a in zip(named, arrays, strict=True))
-        raise ShapeError(
-            f"the arrays must broadcast together (one value per sample, or a single "
-            f"value for all), got {shapes}.",
-            argument=next(iter(named)),
-        ) from None
-    return arrays
-
-
 def check_time_values(time: Any, values: Any, name: str, width: int | None) -> tuple[
         np.ndarray, np.ndarray]:
     """Check ``time`` (frames,) and ``values`` (frames,) or (frames, d); NaN refused."""

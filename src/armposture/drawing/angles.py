@@ -44,9 +44,8 @@ from typing import Any, Literal
 
 import numpy as np
 
-from .._validation import as_float, as_vectors, side_sign
+from .._validation import as_broadcast_arrays, as_float, as_vectors, side_sign
 from ..exceptions import InputError, ShapeError
-from ._trajectory import as_broadcast_arrays
 
 __all__ = [
     "Side",

@@ -31,9 +31,9 @@ from typing import Any, Literal
 
 import numpy as np
 
-from .._validation import as_vectors
+from .._validation import as_broadcast_arrays, as_vectors
 from ..exceptions import DegenerateFitError, InputError
-from ._trajectory import Closed, as_broadcast_arrays, check_closed
+from ._trajectory import Closed, check_closed
 from .angles import Side, base_from_st, st_from_base
 from .fourier import fundamental_coefficients
 from .kinematics import spectral_derivatives

@@ -23,8 +23,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from .._validation import as_array, check_tolerance
-from ..exceptions import ShapeError, SingularConfigurationError
+from .._validation import as_array, as_broadcast_arrays, check_tolerance
+from ..exceptions import SingularConfigurationError
 from .rotations import check_matrix
 
 __all__ = [
@@ -40,21 +40,6 @@ __all__ = [
     "fick_rotvec",
     "helmholtz_rotvec",
 ]
-
-
-def _angles(**named) -> list[np.ndarray]:
-    """The angle arrays (finite float64), checked to broadcast together."""
-    arrays = [as_array(value, name) for name, value in named.items()]
-    try:
-        np.broadcast_shapes(*(a.shape for a in arrays))
-    except ValueError:
-        shapes = ", ".join(f"{n} {a.shape}" for n, a in zip(named, arrays, strict=True))
-        raise ShapeError(
-            f"the angle arrays must broadcast together (one angle per sample, or a "
-            f"single angle for all), got {shapes}.",
-            argument=next(iter(named)),
-        ) from None
-    return arrays
 
 
 def _elementary(theta, i: int, j: int, name: str = "theta") -> np.ndarray:
@@ -98,7 +83,7 @@ def fick_matrix(theta_v, theta_h) -> np.ndarray:
     Raises:
         ShapeError: the angle arrays do not broadcast together.
     """
-    theta_v, theta_h = _angles(theta_v=theta_v, theta_h=theta_h)
+    theta_v, theta_h = as_broadcast_arrays(theta_v=theta_v, theta_h=theta_h)
     return _elementary(theta_v, 0, 1, "theta_v") @ _elementary(theta_h, 2, 0, "theta_h")
 
 
@@ -115,7 +100,7 @@ def helmholtz_matrix(theta_v, theta_h) -> np.ndarray:
     Raises:
         ShapeError: the angle arrays do not broadcast together.
     """
-    theta_v, theta_h = _angles(theta_v=theta_v, theta_h=theta_h)
+    theta_v, theta_h = as_broadcast_arrays(theta_v=theta_v, theta_h=theta_h)
     return _elementary(theta_h, 2, 0, "theta_h") @ _elementary(theta_v, 0, 1, "theta_v")
 
 
@@ -134,7 +119,7 @@ def fick_rotvec(theta_v, theta_h) -> np.ndarray:
     Raises:
         ShapeError: the angle arrays do not broadcast together.
     """
-    theta_v, theta_h = _angles(theta_v=theta_v, theta_h=theta_h)
+    theta_v, theta_h = as_broadcast_arrays(theta_v=theta_v, theta_h=theta_h)
     tv, th = np.broadcast_arrays(np.tan(theta_v / 2.0), np.tan(theta_h / 2.0))
     return np.stack([-tv * th, th, tv], axis=-1)
 
@@ -152,7 +137,7 @@ def helmholtz_rotvec(theta_v, theta_h) -> np.ndarray:
     Raises:
         ShapeError: the angle arrays do not broadcast together.
     """
-    theta_v, theta_h = _angles(theta_v=theta_v, theta_h=theta_h)
+    theta_v, theta_h = as_broadcast_arrays(theta_v=theta_v, theta_h=theta_h)
     tv, th = np.broadcast_arrays(np.tan(theta_v / 2.0), np.tan(theta_h / 2.0))
     return np.stack([tv * th, th, tv], axis=-1)
 
@@ -209,7 +194,7 @@ def robot_matrix(q_ps, q_aa, q_fe) -> np.ndarray:
     Raises:
         ShapeError: the angle arrays do not broadcast together.
     """
-    q_ps, q_aa, q_fe = _angles(q_ps=q_ps, q_aa=q_aa, q_fe=q_fe)
+    q_ps, q_aa, q_fe = as_broadcast_arrays(q_ps=q_ps, q_aa=q_aa, q_fe=q_fe)
     return (
         _elementary(q_ps, 1, 2, "q_ps")
         @ _elementary(q_aa, 2, 0, "q_aa")
