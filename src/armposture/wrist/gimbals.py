@@ -83,25 +83,25 @@ def fick_matrix(theta_v, theta_h) -> np.ndarray:
     Raises:
         ShapeError: the angle arrays do not broadcast together.
     """
-    theta_v, theta_h = as_broadcast_arrays(theta_v=theta_v, theta_h=theta_h)
-    return _elementary(theta_v, 0, 1, "theta_v") @ _elementary(theta_h, 2, 0, "theta_h")
+    rz, ry = _gimbal_factors(theta_v, theta_h)
+    return rz @ ry
 
 
 def helmholtz_matrix(theta_v, theta_h) -> np.ndarray:
-    """Helmholtz gimbal (eq 6): ``Ry(theta_h) @ Rz(theta_v)``.
+    """Helmholtz gimbal (eq 6): ``Ry(theta_h) @ Rz(theta_v)``, the Fick factors swapped.
 
-    Args:
-        theta_v: rotation about the (rotated) vertical z axis [rad], shape ``(...)``.
-        theta_h: rotation about the horizontal y axis [rad], shape ``(...)``.
-
-    Returns:
-        Rotation matrices, shape ``(..., 3, 3)``.
-
-    Raises:
-        ShapeError: the angle arrays do not broadcast together.
+    Arguments, shapes and errors as :func:`fick_matrix`, except that here ``theta_h``
+    turns about the fixed horizontal y axis and ``theta_v`` about the rotated vertical
+    z axis.
     """
+    rz, ry = _gimbal_factors(theta_v, theta_h)
+    return ry @ rz
+
+
+def _gimbal_factors(theta_v, theta_h) -> tuple[np.ndarray, np.ndarray]:
+    """``Rz(theta_v)`` and ``Ry(theta_h)``, shapes ``(..., 3, 3)``, the angles checked."""
     theta_v, theta_h = as_broadcast_arrays(theta_v=theta_v, theta_h=theta_h)
-    return _elementary(theta_h, 2, 0, "theta_h") @ _elementary(theta_v, 0, 1, "theta_v")
+    return _elementary(theta_v, 0, 1, "theta_v"), _elementary(theta_h, 2, 0, "theta_h")
 
 
 def fick_rotvec(theta_v, theta_h) -> np.ndarray:
