@@ -35,6 +35,7 @@ import numpy as np
 from .._validation import as_path, as_text
 from ..exceptions import DataFileError, InputError
 from ._units import check_plausible_size
+from .csv import check_data_file
 from .recording import MarkerSet, Recording, scale_to_metres
 
 __all__ = ["read_c3d", "strip_label_prefixes", "c3d_layout", "C3DLayout", "FRAME_COUNTER_CAP"]
@@ -435,12 +436,7 @@ def read_c3d(
     if units is not None:
         scale_to_metres(units)  # an unknown unit argument is the caller's error
     axes = as_text(axes, "axes")
-    if path.is_dir():
-        raise DataFileError(f"C3D file {path} is a folder; pass the path of a .c3d file in it.")
-    if not path.is_file():
-        raise DataFileError(f"C3D file not found: {path}")
-    if path.stat().st_size == 0:
-        raise DataFileError(f"C3D file is empty: {path}")
+    check_data_file(path, "C3D", "pass the path of a .c3d file in it.", "")
     try:
         info = c3d_layout(path)
     except (struct.error, ValueError, IndexError, OverflowError) as exc:
