@@ -174,6 +174,9 @@ def output_file(path: str | os.PathLike[str]) -> Path:
         OutputError: the target exists and is not a regular file (folder, FIFO,
             device, socket), or ``path`` is empty.
     """
+    if not isinstance(path, str | os.PathLike):
+        raise OutputError(f"output path must be a str or pathlib.Path, got "
+                          f"{type(path).__name__}; give a file name", argument="path")
     if str(path) == "":
         raise OutputError("output path is empty; give a file name", path="")
     target = Path(path).absolute()

@@ -60,50 +60,11 @@ TIME_LIMIT_S = 30.0
 #: documented behaviour. Empty: every bad argument gives an ArmPostureError.
 ALLOWED: dict[tuple[str, str], str] = {}
 
-_NOT_CHECKED = "bug not fixed yet: the argument is not checked at the public boundary"
-_HANG = "bug not fixed yet: a bad value accepted as a size starts a long computation"
-
 #: (qualified name, exception class name, file under src/) -> reason: generic exceptions
 #: found by these seeds and not fixed yet. Not allowed behaviour: bugs, listed so that
 #: a new one fails the test; an entry that no seed finds any more fails too (remove
-#: it when fixing the bug).
-KNOWN_BUGS: dict[tuple[str, str, str], str] = {
-    **{("armposture." + q, e, f): _NOT_CHECKED for q, e, f in (
-        ("criteria.GreedyStepper", "ValueError", "criteria/criterion_two.py"),
-        ("criteria.SwivelStream", "ValueError", "criteria/streaming.py"),
-        ("criteria.SymbolicArm", "ArgumentError", "criteria/symbolic_dynamics.py"),
-        ("criteria.check_against_pinocchio", "ValueError", "criteria/symbolic_dynamics.py"),
-        ("criteria.criterion_two", "ValueError", "criteria/criterion_two.py"),
-        ("criteria.mouth_target", "ValueError", "criteria/target.py"),
-        ("criteria.trajectory_optimum", "AttributeError", "criteria/trajectory_optimum.py"),
-        ("criteria.trajectory_optimum", "NotImplementedError", "criteria/trajectory_optimum.py"),
-        ("criteria.trajectory_optimum", "RuntimeError", "criteria/trajectory_optimum.py"),
-        ("criteria.trajectory_optimum", "ValueError", "criteria/trajectory_optimum.py"),
-        ("humans.calibrate_subject", "ValueError", "humans/ue_adl.py"),
-        ("mocap.fill_gaps", "ValueError", "mocap/gaps.py"),
-        ("mocap.write_marker_csv", "TypeError", "io_utils.py"),
-        ("mocap.write_trc", "TypeError", "io_utils.py"),
-        ("model.dh_parameters", "ValueError", "model/dh.py"),
-        ("viz.ArmViewer", "TypeError", "viz/viewer.py"),
-        ("viz.ArmViewer", "ValueError", "viz/viewer.py"),
-        ("wrist.angle_vector_from_rotvec", "ValueError", "wrist/rotations.py"),
-        ("wrist.listing_rotvec", "UFuncTypeError", "wrist/pointing.py"),
-        ("wrist.simulate_trials", "AttributeError", "wrist/clock_game.py"),
-        ("wrist.simulate_trials", "ValueError", "wrist/clock_game.py"),
-        ("wrist.spatial_jacobian", "AttributeError", "wrist/inmotion3.py"),
-        ("wrist.spatial_jacobian", "ValueError", "wrist/inmotion3.py"),
-        ("criteria.SwivelStream", "TypeError", "criteria/streaming.py"),
-        ("criteria.check_against_pinocchio", "AttributeError", "criteria/symbolic_dynamics.py"),
-        ("mocap.fill_gaps", "TypeError", "mocap/gaps.py"),
-        ("mocap.fit_sphere_centre", "AxisError", "mocap/joint_centres.py"),
-        ("mocap.thorax_rotation", "ValueError", "mocap/axes.py"),
-        ("wrist.compose_rotvec", "ValueError", "wrist/rotations.py"),
-        ("wrist.donders_surface", "ValueError", "wrist/donders.py"),
-        ("wrist.identify_ps_axis", "ValueError", "wrist/identification.py"),
-    )},
-    ("ArmViewer.add_posture", "AttributeError", "viz/viewer.py"): _NOT_CHECKED,
-    ("ArmViewer.add_posture", "ValueError", "viz/viewer.py"): _NOT_CHECKED,
-}
+#: it when fixing the bug). Empty: none is known.
+KNOWN_BUGS: dict[tuple[str, str, str], str] = {}
 
 #: Callables not fuzzed, with the reason.
 SKIPPED: dict[str, str] = {

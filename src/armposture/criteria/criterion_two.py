@@ -50,7 +50,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from .._validation import as_array, as_float, as_vectors, check_instance
+from .._validation import as_array, as_flag, as_float, as_vectors, check_instance
 from ..exceptions import (
     InputError,
     JointLimitError,
@@ -535,6 +535,7 @@ class GreedyStepper:
         if native is not False:
             from .native import candidate_evaluator
 
+            native = None if native is None else as_flag(native, "native")
             self.native = candidate_evaluator(arm, config.joints, config.locked_wrist)
             if native and self.native is None:
                 raise ModelError("the compiled Criterion II kernel is not available (no C "
@@ -876,7 +877,7 @@ def criterion_two(
         phi0 = wrap_angle(float(phi0))
     stepper = GreedyStepper(arm, config)
     frames = w.shape[0]
-    if on_infeasible not in ("nearest", "raise"):
+    if not isinstance(on_infeasible, str) or on_infeasible not in ("nearest", "raise"):
         raise InputError(f"on_infeasible must be 'nearest' or 'raise', got {on_infeasible!r}.",
                          argument="on_infeasible")
     moved = np.zeros(w.shape[0], dtype=bool)

@@ -52,7 +52,7 @@ from typing import TYPE_CHECKING, Any, NamedTuple
 
 import numpy as np
 
-from .._validation import as_float
+from .._validation import as_array, as_float
 from ..exceptions import (
     InputError,
     JointLimitError,
@@ -199,7 +199,7 @@ class SwivelStream:
                                      ("on_infeasible", on_infeasible, ("raise", "nearest")),
                                      ("on_unreachable", on_unreachable, ("raise", "nearest")),
                                      ("filter", filter, ("butterworth", "none"))):
-            if value not in choices:
+            if not isinstance(value, str) or value not in choices:
                 raise InputError(f"{name} must be one of {', '.join(map(repr, choices))}, "
                                  f"got {value!r}.", argument=name)
         if arm is None or not hasattr(arm, "geometry"):
@@ -210,14 +210,18 @@ class SwivelStream:
         height = as_float(height, "height", low=0.0, low_open=True, unit="m")
         self.arm = arm
         self.criterion = criterion
-        self.elbow = elbow or load_criterion_one().elbow_choice
-        if self.elbow not in ("away_from_target", "toward_target"):
+        if elbow is None or (isinstance(elbow, str) and not elbow):
+            elbow = load_criterion_one().elbow_choice
+        self.elbow = elbow
+        if not isinstance(self.elbow, str) or self.elbow not in ("away_from_target",
+                                                                  "toward_target"):
             raise InputError("the stream supports elbow 'away_from_target' or 'toward_target', "
                              f"got {self.elbow!r}.", argument="elbow")
         g = arm.geometry
         self._g = g
         s = tuple(float(v) for v in g.chain.shoulder)
-        t = mouth_target(height, arm.side) if target is None else np.asarray(target, float)
+        t = mouth_target(height, arm.side) if target is None else as_array(target, "target",
+                                                                            finite=False)
         if t.shape != (3,) or not np.all(np.isfinite(t)):
             raise ShapeError(f"target must be a finite vector of shape (3,), got {t!r}.",
                              argument="target")
@@ -228,7 +232,8 @@ class SwivelStream:
         self.weight = load_combined().weight if weight is None else as_float(weight, "weight")
         if not 0.0 <= self.weight <= 1.0:
             raise InputError(f"weight must be in [0, 1], got {self.weight}.", argument="weight")
-        self.initial_swivel = None if initial_swivel is None else float(initial_swivel)
+        self.initial_swivel = (None if initial_swivel is None
+                               else as_float(initial_swivel, "initial_swivel", unit="rad"))
         self.sew = sew
         self._alt = _second_reference_arm(arm)
         self._c1 = None

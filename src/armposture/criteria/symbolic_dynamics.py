@@ -85,6 +85,9 @@ class SymbolicArm:
         #: casadi Function q -> position of ``frame`` [m], or None without a frame.
         self.frame_position: Any | None = None
         if frame is not None:
+            if not isinstance(frame, str):
+                raise InputError(f"frame must be a frame name (str) or None, got "
+                                 f"{type(frame).__name__}.", argument="frame")
             if not model.existFrame(frame):
                 raise ModelError(f"the model has no frame {frame!r}.")
             fr = model.frames[model.getFrameId(frame)]
@@ -177,7 +180,11 @@ def check_against_pinocchio(
 
     samples = as_int(samples, "samples", low=1)
     rng = np.random.default_rng(as_int(seed, "seed", low=0))
-    symbolic = symbolic or SymbolicArm(model)
+    if symbolic is None:
+        symbolic = SymbolicArm(model)
+    elif not isinstance(symbolic, SymbolicArm):
+        raise InputError(f"symbolic must be a SymbolicArm or None, got "
+                         f"{type(symbolic).__name__}.", argument="symbolic")
     data = model.createData()
     low = np.where(np.isfinite(model.lowerPositionLimit), model.lowerPositionLimit, -np.pi)
     high = np.where(np.isfinite(model.upperPositionLimit), model.upperPositionLimit, np.pi)

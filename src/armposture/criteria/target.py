@@ -65,7 +65,7 @@ def mouth_target(
         check_instance(config, "config", CriterionOneConfig)
     if not (0.5 < height < 2.5):
         raise InputError(f"height must be a body height in metres in (0.5, 2.5), got {height}.")
-    if side not in ("right", "left", None):
+    if side is not None and (not isinstance(side, str) or side not in ("right", "left")):
         raise InputError(f"side must be 'right', 'left' or None, got {side!r}.")
     config = config or load_criterion_one()
     return config.target_in_shoulder(height, side)

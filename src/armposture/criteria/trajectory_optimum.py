@@ -192,6 +192,15 @@ def trajectory_optimum(
     """
     import casadi as ca
 
+    from .._validation import as_flag, as_float, as_int, check_instance
+
+    if config is not None:
+        check_instance(config, "config", CriterionTwoConfig)
+    if greedy is not None:
+        check_instance(greedy, "greedy", CriterionTwoResult)
+    max_iter = as_int(max_iter, "max_iter", low=1, high=1_000_000)
+    tol = as_float(tol, "tol", low=0.0, low_open=True)
+    verbose = as_flag(verbose, "verbose")
     config = config or load_criterion_two()
     greedy = greedy or criterion_two(arm, time, wrist, initial_swivel, config=config)
     t = greedy.time

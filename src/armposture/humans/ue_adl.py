@@ -364,7 +364,7 @@ def calibrate_subject(static: Recording, side: str) -> SubjectCalibration:
         DegenerateFitError: a cluster with fewer than three markers seen.
     """
     check_instance(static, "static", Recording)
-    if side not in _SIDES.values():
+    if not isinstance(side, str) or side not in _SIDES.values():
         raise InputError(f"side must be 'right' or 'left', got {side!r}", argument="side")
     p = side[0].upper()
     cl = {k: [f"{p}{k}{i}" for i in range(1, 5)] for k in ("SHO", "UAR", "LAR", "HAN")}

@@ -108,6 +108,11 @@ def thorax_rotation(ij: np.ndarray, c7: np.ndarray, px: np.ndarray, t8: np.ndarr
         _no_inf(as_vectors(v, n, finite=False), n)
         for v, n in ((ij, "ij"), (c7, "c7"), (px, "px"), (t8, "t8"))
     )
+    try:
+        np.broadcast_shapes(ij.shape, c7.shape, px.shape, t8.shape)
+    except ValueError:
+        raise ShapeError(f"ij, c7, px, t8 must have the same number of frames, got shapes "
+                         f"{ij.shape}, {c7.shape}, {px.shape}, {t8.shape}.") from None
     upper = 0.5 * (ij + c7)
     lower = 0.5 * (px + t8)
     up = upper - lower

@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .._validation import as_array, as_int, check_instance
+from .._validation import as_array, as_int, as_names, check_instance
 from ..exceptions import InputError, NonFiniteError, ShapeError
 from .recording import Recording
 
@@ -196,7 +196,8 @@ def fill_gaps(
         raise InputError(
             f"recording must be an armposture.mocap.Recording, got {type(recording).__name__}"
         )
-    names = list(recording.markers) if markers is None else list(markers)
+    names = (list(recording.markers) if markers is None
+             else list(as_names(markers, "markers", recording.markers)))
     n = recording.n_frames
     frames = np.arange(n)
     out: dict[str, np.ndarray] = {}

@@ -33,7 +33,7 @@ from typing import Any, ClassVar
 import numpy as np
 
 from .._validation import as_choice, as_instances, as_text, as_vectors, check_fields, check_instance
-from ..exceptions import DegenerateFitError, InputError
+from ..exceptions import DegenerateFitError, InputError, ShapeError
 from .axes import base_from_lab_matrix, thorax_rotation, to_base_frame
 from .recording import Recording
 
@@ -382,6 +382,10 @@ def fit_sphere_centre(points: list[np.ndarray]) -> tuple[np.ndarray, np.ndarray,
     rows, rhs = [], []
     k_count = len(points)
     for k, p in enumerate(points):
+        if p.ndim != 2:
+            raise ShapeError(f"points[{k}] must have shape (samples, 3), got {p.shape}; "
+                             "points is a list of such arrays (one per session).",
+                             argument="points")
         p = p[np.all(np.isfinite(p), axis=1)]
         a = np.zeros((len(p), 3 + k_count))
         a[:, :3] = 2.0 * p

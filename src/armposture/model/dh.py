@@ -49,7 +49,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from .._validation import as_array, as_float, as_vectors, check_instance
+from .._validation import as_array, as_flag, as_float, as_vectors, check_instance
 from ..exceptions import InputError, ShapeError
 
 __all__ = [
@@ -198,7 +198,7 @@ def dh_parameters(
     side = check_side(side)
     sign = 1.0 if side == "left" else -1.0
     d = np.zeros(7)
-    rows = (3, 5) if as_printed else (2, 4)
+    rows = (3, 5) if as_flag(as_printed, "as_printed") else (2, 4)
     d[rows[0]] = sign * as_float(
         upper_arm_length, "upper_arm_length", low=0.0, low_open=True, unit="m"
     )

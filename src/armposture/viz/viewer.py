@@ -200,7 +200,11 @@ class ArmViewer:
         self._data = model.createData()
         self._frames = self._resolve_frames(model, frames)
         ref = reference if reference is not None else getattr(arm, "reference", (0, 0, -1))
-        self.reference = np.asarray(ref, dtype=float).reshape(3)
+        ref = as_array(ref, "reference")
+        if ref.size != 3:
+            raise ShapeError(f"reference must be a direction of 3 numbers, got shape "
+                             f"{ref.shape}.", argument="reference")
+        self.reference = ref.reshape(3)
         self.link_radius = as_float(link_radius, "link_radius", low=0.0, low_open=True,
                                     unit="m")
         self._postures: dict[str, np.ndarray] = {}
@@ -210,7 +214,7 @@ class ArmViewer:
         self.recorder = SceneRecorder()
         self._server = None
         self._live = None
-        if serve:
+        if as_flag(serve, "serve"):
             from ._server import LoopbackServer
 
             self._server = LoopbackServer()
@@ -232,6 +236,12 @@ class ArmViewer:
         names = {f.name for f in model.frames}
         if frames is None:
             return DEFAULT_FRAMES if all(f in names for f in DEFAULT_FRAMES) else ()
+        if isinstance(frames, str | bytes) or not (
+                isinstance(frames, Sequence)
+                or (isinstance(frames, np.ndarray) and frames.ndim == 1)):
+            raise InputError(f"frames must be a list of frame names, got "
+                             f"{type(frames).__name__}.", argument="frames")
+        frames = [as_text(f, f"frames[{i}]") for i, f in enumerate(frames)]
         missing = [f for f in frames if f not in names]
         if missing:
             raise ModelError(
@@ -365,6 +375,12 @@ class ArmViewer:
         q = self._check_q(q)
         if q.ndim != 1:
             raise ShapeError(f"q must have shape ({self.model.nq},), got {q.shape}")
+        if style is not None and not isinstance(style, PostureStyle):
+            raise InputError(f"style must be a PostureStyle or None, got "
+                             f"{type(style).__name__}.", argument="style")
+        elbow_circle = as_flag(elbow_circle, "elbow_circle")
+        swivel = as_flag(swivel, "swivel")
+        manipulability = as_flag(manipulability, "manipulability")
         if style is not None:
             self._styles[name] = style
         st = self.style(name)

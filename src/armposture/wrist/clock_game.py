@@ -56,6 +56,7 @@ import numpy as np
 
 from .._validation import (
     as_array,
+    as_flag,
     as_float,
     as_generator,
     as_int,
@@ -312,6 +313,10 @@ def simulate_trials(
     as_generator(rng, "rng")
     robot_stiffness = as_float(robot_stiffness, "robot_stiffness", low=0.0, unit="N m/rad")
     n_trials = as_int(n_trials, "n_trials", low=1)
+    if game is not None:
+        check_instance(game, "game", ClockGame)
+    if through_robot is not None:
+        through_robot = as_flag(through_robot, "through_robot")
     game = game or ClockGame()
     n = game.pointing()
     m = len(n)

@@ -91,6 +91,11 @@ def donders_surface(coefficients, r_y, r_z) -> np.ndarray:
     """
     C = as_vectors(coefficients, "coefficients", N_COEFFICIENTS)
     y, z = _broadcast_pair(r_y, r_z)
+    try:
+        np.broadcast_shapes(C.shape[:-1], y.shape)
+    except ValueError:
+        raise ShapeError(f"the batch of coefficients {C.shape[:-1]} does not broadcast with "
+                         f"r_y, r_z {y.shape}.", argument="coefficients") from None
     return (
         C[..., 0]
         + C[..., 1] * y

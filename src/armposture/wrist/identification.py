@@ -339,13 +339,24 @@ def _check_loop(
     check_instance(robot, "robot", PSAxisParameters)
     if friction is not None:
         check_instance(friction, "friction", UnmodelledFriction)
+    duration = as_float(duration, "duration", low=0.0, low_open=True, unit="s")
+    rate = as_float(rate, "rate", low=0.0, low_open=True, unit="Hz")
+    if duration * rate > MAX_SAMPLES:
+        raise InputError(f"duration x rate must be at most {MAX_SAMPLES:g} samples, got "
+                         f"{duration:g} s at {rate:g} Hz; shorten the experiment.",
+                         argument="duration")
     return (
-        as_float(duration, "duration", low=0.0, low_open=True, unit="s"),
-        as_float(rate, "rate", low=0.0, low_open=True, unit="Hz"),
+        duration,
+        rate,
         as_int(delay_steps, "delay_steps", low=0),
         as_float(sensor_noise, "sensor_noise", low=0.0, unit="N m"),
         as_float(encoder_noise, "encoder_noise", low=0.0, unit="rad"),
     )
+
+
+#: Most samples of one simulated experiment (``duration * rate``): 1e8 samples is
+#: a day at 1 kHz; more exceeds the memory of the arrays it needs.
+MAX_SAMPLES = 1e8
 
 
 def latency_damping(g_hat: float, rate: float, delay_steps: int) -> float:

@@ -70,7 +70,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .._validation import as_array, as_vectors, check_fields
+from .._validation import as_array, as_vectors, check_fields, check_instance
 from ..exceptions import InputError
 from .gimbals import rot_x, rot_y, rot_z
 
@@ -182,6 +182,8 @@ def joint_frames(q, geometry: InMotion3Geometry | None = None) -> dict[str, np.n
         ``{"axes": (..., 3, 3) unit axes as rows, "points": (..., 3, 3) a point of
         each axis as rows [m], "T_0S": (..., 4, 4) sensor pose}``.
     """
+    if geometry is not None:
+        check_instance(geometry, "geometry", InMotion3Geometry)
     g = geometry or InMotion3Geometry()
     q = as_vectors(q, "q")
     R1 = rot_x(q[..., 0])
@@ -321,6 +323,8 @@ def ps_coupling_torque(
     q = as_vectors(q, "q")
     qd = as_vectors(qd, "qd")
     qdd = as_vectors(qdd, "qdd")
+    if geometry is not None:
+        check_instance(geometry, "geometry", InMotion3Geometry)
     g = geometry or InMotion3Geometry()
     if not load.com_distance > 0:
         raise InputError(f"load.com_distance must be > 0 [m], got {load.com_distance}.")
@@ -350,6 +354,8 @@ def housing_mass_from_gravity(
     An order-of-magnitude reading of the identified gravity term (2.254 N m at
     b = 0.158 m is 1.45 kg), not used by the simulations.
     """
+    if geometry is not None:
+        check_instance(geometry, "geometry", InMotion3Geometry)
     g = geometry or InMotion3Geometry()
     return params.gravity / (GRAVITY * g.b)
 

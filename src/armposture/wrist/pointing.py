@@ -22,7 +22,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .._validation import as_array, as_vectors
+from .._validation import as_array, as_float, as_vectors
 from ..exceptions import InputError, SingularConfigurationError
 from .rotations import (
     check_matrix,
@@ -87,6 +87,7 @@ def listing_rotvec(n, *, min_cos: float = -1.0 + 1e-12) -> np.ndarray:
             the smallest rotation is not unique.
     """
     n = as_vectors(n, "n")
+    min_cos = as_float(min_cos, "min_cos", low=-1.0, high=1.0)
     norm = np.linalg.norm(n, axis=-1, keepdims=True)
     if np.any(norm == 0):
         raise InputError("n must be non-zero pointing vectors.")

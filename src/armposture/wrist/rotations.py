@@ -39,7 +39,13 @@ from __future__ import annotations
 
 import numpy as np
 
-from .._validation import as_array, as_rotation_matrices, as_vectors, check_tolerance
+from .._validation import (
+    as_array,
+    as_flag,
+    as_rotation_matrices,
+    as_vectors,
+    check_tolerance,
+)
 from ..exceptions import RotationError, ShapeError, SingularConfigurationError
 
 __all__ = [
@@ -436,6 +442,7 @@ def angle_vector_from_rotvec(rotvec, *, degrees: bool = False) -> np.ndarray:
     Returns:
         ``theta * axis``, shape ``(..., 3)``, in rad (or deg).
     """
+    degrees = as_flag(degrees, "degrees")
     v = scipy_rotvec_from_rotvec(rotvec)
     return np.degrees(v) if degrees else v
 
@@ -455,6 +462,11 @@ def compose_rotvec(rotvec_a, rotvec_b) -> np.ndarray:
     """
     a = as_vectors(rotvec_a, "rotvec_a")
     b = as_vectors(rotvec_b, "rotvec_b")
+    try:
+        np.broadcast_shapes(a.shape, b.shape)
+    except ValueError:
+        raise ShapeError(f"rotvec_a and rotvec_b must have broadcastable batches, got shapes "
+                         f"{a.shape} and {b.shape}.") from None
     qa, qb = _quat_from_rotvec(a), _quat_from_rotvec(b)
     return _rotvec_from_quat(_quat_multiply(qa, qb), "composition")
 
