@@ -22,7 +22,7 @@ import os
 from dataclasses import dataclass
 from pathlib import Path
 
-from ._validation import as_path, as_text
+from ._validation import as_flag, as_path, as_text
 from .exceptions import DataFileError, InputError, OptionalDependencyError
 
 __all__ = [
@@ -177,6 +177,7 @@ def fetch(
             download is disabled or fails (the message lists what was tried).
     """
     sample = _sample(name)
+    download = as_flag(download, "download")
     tried: list[str] = []
     folder = as_path(folder, "folder") if folder is not None else data_folder()
     if folder is not None:

@@ -281,8 +281,11 @@ def _with_data(kwargs: dict) -> dict:
 
     from armposture import datasets
 
-    if datasets.data_folder() is None:
-        pytest.skip("sample recordings not found (../shared/data)")
+    folder = datasets.data_folder()  # an ARMPOSTURE_DATA that is set is used as given
+    sample = datasets.SAMPLES[kwargs["name"]]
+    if folder is None or not (folder / sample.path).is_file():
+        pytest.skip(f"sample recording {sample.path} not found (../shared/data or "
+                    "ARMPOSTURE_DATA)")
     return kwargs
 
 
