@@ -100,12 +100,9 @@ _REAL_SCALARS = (np.floating, np.integer)
 
 def _angles(x: Any, name: str) -> Any:
     """``x`` as a real array (or a float) without infinities; NaN passes through."""
-    if type(x) is float:  # an infinite float (a finite one takes the callers' fast path)
-        if math.isinf(x):
-            raise NonFiniteError(f"{name} must be a finite angle [rad] (or NaN for a missing "
-                                 f"one), got {x!r}.", argument=name)
-        return x
-    if isinstance(x, _REAL_SCALARS):  # a numpy scalar: no array round trip
+    # a float (a finite one takes the callers' fast path) or a numpy scalar: no array
+    # round trip
+    if type(x) is float or isinstance(x, _REAL_SCALARS):
         if math.isinf(x):
             raise NonFiniteError(f"{name} must be a finite angle [rad] (or NaN for a missing "
                                  f"one), got {x!r}.", argument=name)

@@ -321,6 +321,11 @@ def simulate_backdriven_test(
     )
 
 
+#: Most samples of one simulated experiment (``duration * rate``): 1e8 samples is
+#: a day at 1 kHz; more exceeds the memory of the arrays it needs.
+MAX_SAMPLES = 1e8
+
+
 def _check_loop(
     robot: PSAxisParameters,
     duration: float,
@@ -353,10 +358,6 @@ def _check_loop(
         as_float(encoder_noise, "encoder_noise", low=0.0, unit="rad"),
     )
 
-
-#: Most samples of one simulated experiment (``duration * rate``): 1e8 samples is
-#: a day at 1 kHz; more exceeds the memory of the arrays it needs.
-MAX_SAMPLES = 1e8
 
 
 def latency_damping(g_hat: float, rate: float, delay_steps: int) -> float:
