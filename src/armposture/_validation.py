@@ -20,13 +20,15 @@ The rules, in the order they are checked:
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import numbers
 import operator
 import os
+import sys
 from collections.abc import Iterable, Mapping, Sequence
 from pathlib import Path
-from typing import Any
+from typing import Annotated, Any
 
 import numpy as np
 
@@ -46,6 +48,16 @@ __all__ = [
     "as_rotation_matrices",
     "side_sign",
     "check_fields",
+    "CheckedFields",
+    "FieldKind",
+    "Positive",
+    "NonNegative",
+    "Real",
+    "Count",
+    "NonNegativeInt",
+    "Text",
+    "PositiveOrNone",
+    "CountOrNone",
     "check_instance",
     "as_generator",
     "as_flag",
@@ -222,11 +234,11 @@ def as_float(
     value: Any,
     name: str,
     *,
-    finite: bool = True,
     low: float | None = None,
     high: float | None = None,
     low_open: bool = False,
     high_open: bool = False,
+    finite: bool = True,
     unit: str = "",
 ) -> float:
     """Check a real scalar and return it as a Python ``float``.
@@ -234,11 +246,11 @@ def as_float(
     Args:
         value: a real number (int, float, numpy scalar or 0-d array).
         name: argument name used in messages.
-        finite: refuse NaN and inf (a NaN would pass every range check silently).
         low: lower bound (None: unbounded).
         high: upper bound (None: unbounded).
         low_open: exclude ``low`` itself.
         high_open: exclude ``high`` itself.
+        finite: refuse NaN and inf (a NaN would pass every range check silently).
         unit: unit written after the numbers in messages (``"m"``, ``"Hz"``).
 
     Returns:
@@ -371,6 +383,84 @@ def check_fields(obj: Any, **kinds: str) -> None:
         object.__setattr__(obj, field_name, check(value, f"{cls}.{field_name}", **options))
 
 
+
+class FieldKind(str):
+    """A :func:`check_fields` kind carried by an ``Annotated`` field type."""
+
+
+#: Field types of the parameter dataclasses (:class:`CheckedFields`): the type a
+#: type checker sees, and the kind :func:`check_fields` checks on construction.
+Positive = Annotated[float, FieldKind("positive")]
+NonNegative = Annotated[float, FieldKind("non-negative")]
+Real = Annotated[float, FieldKind("real")]
+Count = Annotated[int, FieldKind("count")]
+NonNegativeInt = Annotated[int, FieldKind("index")]
+Text = Annotated[str, FieldKind("text")]
+PositiveOrNone = Annotated[float | None, FieldKind("positive or None")]
+CountOrNone = Annotated[int | None, FieldKind("count or None")]
+
+
+def _annotation(cls: type, name: str) -> Any:
+    """The type of field ``name``, resolved where a dataclass of ``cls``'s MRO declares it.
+
+    Only a plain or dotted name is resolved (in the declaring module's globals);
+    anything else (``"tuple[float, ...]"``) is returned as written. A class that is
+    not a dataclass (a mixin annotating attributes for a type checker) declares no
+    field and is passed over.
+    """
+    for klass in cls.__mro__:
+        declared = vars(klass).get("__annotations__", {})
+        if name in declared and "__dataclass_fields__" in vars(klass):
+            value = declared[name]
+            if not isinstance(value, str):
+                return value
+            namespace: Any = vars(sys.modules[klass.__module__])
+            for part in value.split("."):
+                if not part.isidentifier():
+                    return value
+                namespace = (namespace.get(part) if isinstance(namespace, dict)
+                             else getattr(namespace, part, None))
+                if namespace is None:
+                    return value
+            return namespace
+    return None
+
+
+_DECLARED_KINDS: dict[type, dict[str, str]] = {}
+
+
+def declared_kinds(cls: type) -> dict[str, str]:
+    """Field name -> :func:`check_fields` kind of the dataclass ``cls``, in field order.
+
+    A field has a kind when its type is one of :data:`Positive`, :data:`NonNegative`,
+    :data:`Real`, :data:`Count`, :data:`NonNegativeInt`, :data:`Text`,
+    :data:`PositiveOrNone`, :data:`CountOrNone` (or any ``Annotated[..., FieldKind(k)]``).
+    """
+    kinds = _DECLARED_KINDS.get(cls)
+    if kinds is None:
+        kinds = {}
+        for f in dataclasses.fields(cls):
+            for meta in getattr(_annotation(cls, f.name), "__metadata__", ()):
+                if isinstance(meta, FieldKind):
+                    kinds[f.name] = str(meta)
+        _DECLARED_KINDS[cls] = kinds
+    return kinds
+
+
+class CheckedFields:
+    """Base of the parameter dataclasses: each field is checked as its type says.
+
+    A field typed :data:`Positive` (``float``, finite, > 0), :data:`NonNegative`,
+    :data:`Real`, :data:`Count` (``int`` >= 1), :data:`NonNegativeInt`, :data:`Text`,
+    :data:`PositiveOrNone` or :data:`CountOrNone` is checked by :func:`check_fields`
+    on construction (and by :func:`dataclasses.replace`) and replaced by its clean
+    value. A subclass with more checks calls ``super().__post_init__()`` first.
+    """
+
+    def __post_init__(self) -> None:
+        check_fields(self, **declared_kinds(type(self)))
+
+
 def as_int(value: Any, name: str, *, low: int | None = None, high: int | None = None) -> int:
     """Check an integer argument (a float with an integer value is accepted).
 
@@ -419,7 +509,7 @@ def as_text(value: Any, name: str) -> str:
         name: argument name used in messages.
 
     Returns:
-        The text.
+        The text as a plain ``str`` (a ``numpy.str_`` or other subclass is converted).
     """
     if value is None:
         raise InputError(f"{name} is None; pass a text value.")
@@ -427,7 +517,7 @@ def as_text(value: Any, name: str) -> str:
         raise InputError(
             f"{name} must be text (str), got {type(value).__name__} {_describe(value)}."
         )
-    return value
+    return str(value)
 
 
 def as_choice(value: Any, name: str, choices: Iterable[str]) -> str:

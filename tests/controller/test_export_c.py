@@ -19,7 +19,12 @@ import pytest
 
 import armposture
 from armposture.criteria import criterion_one, mouth_target
-from armposture.exceptions import JointLimitError, SingularConfigurationError, UnreachableError
+from armposture.exceptions import (
+    InputError,
+    JointLimitError,
+    SingularConfigurationError,
+    UnreachableError,
+)
 
 README = Path(__file__).resolve().parents[2] / "README.md"
 CC = shutil.which("cc")
@@ -392,3 +397,56 @@ def test_readme_criterion_two_example_compiles_and_follows_the_python_stepper(tm
         before, phi, q, qd, tau = phi, got[0], got[2], got[3], got[5]
     assert abs(math.remainder(float(swivel) - phi, 2 * math.pi)) < 1e-6  # printed with %.6f
     assert abs(phi - phi0) > 0.005  # the reach moves the angle (the test would see a stuck step)
+
+
+def test_c_export_of_a_subject_with_measured_segment_lengths(tmp_path):
+    """``export_c`` takes the subject keywords of ``load_exo_ul7`` (measured L1, L2, sex):
+    the C answers as the Python estimator of that arm, and its postures put the elbow
+    L1 from the shoulder and the wrist L2 from the elbow (the measured lengths)."""
+    from armposture.criteria.export_c import export_c
+
+    l1, l2 = 0.312, 0.281
+    body = {"body_mass": 68.0, "height": 1.70, "upper_arm_length": l1,
+            "forearm_length": l2, "sex": "female"}
+    header, source = export_c(tmp_path, side="left", **body)
+    text = header.read_text()
+    assert f"L1 = {l1:.6f} m" in text and f"L2 = {l2:.6f} m" in text and "female" in text
+    (tmp_path / "main.c").write_text(DRIVER)
+    exe = tmp_path / "main"
+    subprocess.run([CC, "-O2", "-std=c99", "-o", str(exe), str(tmp_path / "main.c"),
+                    str(source), "-lm"], check=True, capture_output=True, text=True)
+    arm = armposture.load_exo_ul7("left", **body)
+    mouth = arm.shoulder + mouth_target(1.70, "left")
+    wrists = arm.shoulder + np.random.default_rng(5).uniform(-0.9, 0.9, (400, 3)) * (l1 + l2)
+    text_in = "\n".join(" ".join(repr(float(v)) for v in w) for w in wrists)
+    lines = subprocess.run([str(exe)], input=text_in, capture_output=True, text=True,
+                           check=True).stdout.splitlines()
+    answered = 0
+    for w, line in zip(wrists, lines, strict=True):
+        parts = line.split()
+        code, phi, q = _python_estimate(arm, w, mouth)
+        assert int(parts[0]) == code
+        if code < 0:
+            continue
+        answered += 1
+        q_c = np.zeros(7)
+        q_c[:4] = [float(v) for v in parts[2:6]]
+        assert np.max(np.abs(q_c[:4] - q)) <= 1e-9
+        s, e, wc = (np.asarray(p) for p in arm.joint_centres(q_c)[:3])
+        assert abs(np.linalg.norm(e - s) - l1) <= 1e-9
+        assert abs(np.linalg.norm(wc - e) - l2) <= 1e-9
+        assert np.max(np.abs(wc - w)) <= 1e-9
+    assert answered > 100
+
+
+@pytest.mark.parametrize("function", ["export_c", "export_criterion_two_c"])
+def test_an_unknown_subject_keyword_is_refused_before_any_file(tmp_path, function):
+    import importlib
+
+    module = "export_c" if function == "export_c" else "export_c2"
+    export = getattr(importlib.import_module(f"armposture.criteria.{module}"), function)
+    with pytest.raises(InputError, match="bodymass") as info:
+        export(tmp_path / "out", bodymass=80.0)
+    assert info.value.argument == "bodymass"
+    assert "body_mass" in str(info.value)  # names the keyword meant
+    assert not (tmp_path / "out").exists()

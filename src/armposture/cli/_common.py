@@ -23,9 +23,9 @@ import contextlib
 import os
 import re
 import sys
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from pathlib import Path
-from typing import Any
+from typing import Any, TypeVar
 
 __all__ = [
     "add_subcommand",
@@ -50,6 +50,8 @@ __all__ = [
 
 #: The arm's base frame, as every help text states it.
 BASE_FRAME = "origin at the shoulder centre, x right, y forward, z up, in metres"
+
+_T = TypeVar("_T")
 
 
 def add_subcommand(subparsers: argparse._SubParsersAction, name: str, *, help: str,
@@ -113,12 +115,17 @@ def add_study_subcommand(subparsers: argparse._SubParsersAction, name: str, *, h
     return p
 
 
+def _parsed(text: str, parse: Callable[[str], _T], refusal: str) -> _T:
+    """``parse(text)``, or the ``argparse`` error ``refusal`` when the text does not parse."""
+    try:
+        return parse(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(refusal) from None
+
+
 def seed(text: str) -> int:
     """An ``argparse`` type: a seed of NumPy's generators, an integer >= 0."""
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"{text!r} is not an integer; give a seed >= 0") from None
+    value = _parsed(text, int, f"{text!r} is not an integer; give a seed >= 0")
     if value < 0:
         raise argparse.ArgumentTypeError(f"{value} is negative; give a seed >= 0")
     return value
@@ -128,10 +135,7 @@ def finite_number(text: str) -> float:
     """An ``argparse`` type: a finite real number (``nan``, ``inf`` and text refused)."""
     import math
 
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"{text!r} is not a number") from None
+    value = _parsed(text, float, f"{text!r} is not a number")
     if not math.isfinite(value):
         raise argparse.ArgumentTypeError(f"{text!r}: give a finite number")
     return value

@@ -16,6 +16,13 @@ from pathlib import Path
 from typing import Any
 
 from .._validation import (
+    CheckedFields,
+    Count,
+    CountOrNone,
+    NonNegativeInt,
+    Positive,
+    PositiveOrNone,
+    Text,
     as_choice,
     as_float,
     as_instances,
@@ -23,7 +30,6 @@ from .._validation import (
     as_path,
     as_text,
     as_vectors,
-    check_fields,
 )
 from ..exceptions import ConfigError, InputError
 
@@ -153,7 +159,7 @@ def _choice(data, path, key, choices: tuple[str, ...]) -> str:
 
 
 @dataclass(frozen=True)
-class CriterionOneConfig:
+class CriterionOneConfig(CheckedFields):
     """Parameters of Criterion I (``criteria/criterion_one.toml``).
 
     Attributes:
@@ -169,9 +175,9 @@ class CriterionOneConfig:
     target_per_height: tuple[float, float, float]
     reference: tuple[float, float, float]
     elbow_choice: str
-    resolution: float
+    resolution: Positive
     jacobian: str
-    source: str = ""
+    source: Text = ""
 
     def __post_init__(self) -> None:
         put = object.__setattr__
@@ -179,7 +185,7 @@ class CriterionOneConfig:
             put(self, name, _three(getattr(self, name), f"CriterionOneConfig.{name}"))
         as_choice(self.elbow_choice, "CriterionOneConfig.elbow_choice", ELBOW_CHOICES)
         as_choice(self.jacobian, "CriterionOneConfig.jacobian", JACOBIAN_CHOICES)
-        check_fields(self, resolution="positive", source="text")
+        super().__post_init__()  # the typed fields
 
     def target_in_shoulder(self, height: float, side: str | None = "right"):
         """Target relative to the shoulder centre for a subject [m], shape ``(3,)``.
@@ -197,7 +203,7 @@ class CriterionOneConfig:
 
 
 @dataclass(frozen=True)
-class CriterionTwoConfig:
+class CriterionTwoConfig(CheckedFields):
     """Parameters of Criterion II (``criteria/criterion_two.toml``).
 
     Attributes:
@@ -218,22 +224,20 @@ class CriterionTwoConfig:
     """
 
     filter_method: str
-    window_length: int | None
-    polyorder: int
-    cutoff_hz: float
-    order: int
-    resolution: float
-    local_resolution: float
+    window_length: CountOrNone
+    polyorder: NonNegativeInt
+    cutoff_hz: Positive
+    order: Count
+    resolution: Positive
+    local_resolution: Positive
     joints: tuple[int, ...]
     locked_wrist: tuple[float, float, float]
-    source: str = ""
-    window_s: float | None = None
+    source: Text = ""
+    window_s: PositiveOrNone = None
 
     def __post_init__(self) -> None:
         as_choice(self.filter_method, "CriterionTwoConfig.filter_method", FILTER_METHODS)
-        check_fields(self, window_length="count or None", polyorder="index",
-                     cutoff_hz="positive", order="count", resolution="positive",
-                     local_resolution="positive", source="text", window_s="positive or None")
+        super().__post_init__()  # the typed fields
         joints = as_instances(self.joints, "CriterionTwoConfig.joints", object, empty=False)
         object.__setattr__(self, "joints", tuple(
             as_int(j, f"CriterionTwoConfig.joints[{i}]", low=1, high=7)

@@ -55,13 +55,15 @@ import math
 import os
 from collections.abc import Callable
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, Unpack
 
 import numpy as np
 
 from ..exceptions import InputError
 from ..io_utils import atomic_write
 from ..kinematics import ik_kernel as K
+from ..model.anthropometry import DEFAULT_BODY_MASS, DEFAULT_HEIGHT, DEFAULT_SEX
+from ..model.urdf import ArmBody, check_arm_body
 from .config import load_criterion_one
 from .criterion_one import closed_form_kernel
 from .target import mouth_target
@@ -644,10 +646,8 @@ def export_arm_sources(
     directory: str | os.PathLike[str],
     names: tuple[str, str],
     sources: Callable[[Arm, str], tuple[str, str]],
-    *,
     side: str,
-    body_mass: float,
-    height: float,
+    body: ArmBody,
 ) -> tuple[Path, Path]:
     """Write a header and a C source generated for the EXO-UL7 of a subject.
 
@@ -662,21 +662,24 @@ def export_arm_sources(
         sources: ``sources(arm, subject) -> (header, source)``; ``subject`` reads
             ``"EXO-UL7 right arm, body mass 75 kg, height 1.75 m"``.
         side: ``"right"`` or ``"left"``.
-        body_mass: body mass [kg].
-        height: body height [m].
+        body: the subject's keywords of :func:`armposture.load_exo_ul7`
+            (:class:`~armposture.model.urdf.ArmBody`).
 
     Returns:
         The paths of the header and the source.
 
     Raises:
-        InputError: a bad directory (None, not a path), side, mass or height.
+        InputError: a bad directory (None, not a path), side or body keyword.
     """
     from .._validation import as_path
     from ..kinematics import load_exo_ul7
 
     out = as_path(directory, "directory")
-    arm = load_exo_ul7(side, body_mass=body_mass, height=height)
-    subject = f"EXO-UL7 {side} arm, body mass {body_mass:g} kg, height {height:g} m"
+    arm = load_exo_ul7(side, **body)
+    subject = (f"EXO-UL7 {side} arm, body mass {body.get('body_mass', DEFAULT_BODY_MASS):g} kg, "
+               f"height {body.get('height', DEFAULT_HEIGHT):g} m")
+    if body.get("sex", DEFAULT_SEX) != DEFAULT_SEX:
+        subject += f", {body.get('sex')}"
     texts = sources(arm, subject)
     out.mkdir(parents=True, exist_ok=True)
     paths = out / names[0], out / names[1]
@@ -690,24 +693,30 @@ def export_c(
     directory: str | os.PathLike[str],
     *,
     side: str = "right",
-    body_mass: float = 75.0,
-    height: float = 1.75,
+    **body: Unpack[ArmBody],
 ) -> tuple[Path, Path]:
     """Write ``armposture_swivel.h`` and ``armposture_swivel.c`` for the EXO-UL7 of a subject.
 
     Args:
         directory: output folder (created if absent).
         side: ``"right"`` or ``"left"``.
-        body_mass: body mass [kg] (the model's inertias; the exported Criterion I
-            does not depend on it, it is recorded in the header).
-        height: body height [m]: segment lengths and the mouth target.
+        **body: the subject, as in :func:`armposture.load_exo_ul7`
+            (:class:`~armposture.model.urdf.ArmBody`): ``body_mass`` [kg] (the
+            model's inertias; the exported Criterion I does not depend on it, it is
+            recorded in the header), ``height`` [m] (segment lengths and the mouth
+            target), ``upper_arm_length`` and ``forearm_length`` [m] (measured
+            segment lengths instead of those scaled from the height), ``sex``; the
+            default subject is 75 kg, 1.75 m, male.
 
     Returns:
         The paths of the header and the source.
 
     Raises:
-        InputError: a bad directory (None, not a path), side, mass or height.
+        InputError: a bad directory (None, not a path), side or body keyword.
     """
+    check_arm_body(body, "export_c")
+    height = body.get("height", DEFAULT_HEIGHT)
+
     def sources(arm: Arm, subject: str) -> tuple[str, str]:
         cfg = load_criterion_one()
         mouth = np.asarray(arm.shoulder, float) + mouth_target(height, side)
@@ -718,4 +727,4 @@ def export_c(
         return generate_sources(expr, description)
 
     return export_arm_sources(directory, ("armposture_swivel.h", "armposture_swivel.c"),
-                              sources, side=side, body_mass=body_mass, height=height)
+                              sources, side, body)

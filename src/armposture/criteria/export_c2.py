@@ -15,10 +15,11 @@ from __future__ import annotations
 
 import os
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Unpack
 
 import numpy as np
 
+from ..model.urdf import ArmBody, check_arm_body
 from .config import load_criterion_two
 from .criterion_two import GreedyStepper
 from .export_c import c_array, export_arm_sources
@@ -92,8 +93,7 @@ def export_criterion_two_c(
     directory: str | os.PathLike[str],
     *,
     side: str = "right",
-    body_mass: float = 75.0,
-    height: float = 1.75,
+    **body: Unpack[ArmBody],
 ) -> tuple[Path, Path]:
     """Write ``armposture_c2.h`` and ``armposture_c2.c``: one Criterion II step in C.
 
@@ -107,17 +107,21 @@ def export_criterion_two_c(
     Args:
         directory: output folder (created if absent).
         side: ``"right"`` or ``"left"``.
-        body_mass: body mass [kg] (the inertias).
-        height: body height [m] (segment lengths and inertias).
+        **body: the subject, as in :func:`armposture.load_exo_ul7`
+            (:class:`~armposture.model.urdf.ArmBody`): ``body_mass`` [kg] (the
+            inertias), ``height`` [m] (segment lengths and inertias),
+            ``upper_arm_length`` and ``forearm_length`` [m], ``sex``; the default
+            subject is 75 kg, 1.75 m, male.
 
     Returns:
         The paths of the header and the source.
 
     Raises:
-        InputError: a bad directory (None, not a path), side, mass or height.
+        InputError: a bad directory (None, not a path), side or body keyword.
     """
     from .. import __version__
 
+    check_arm_body(body, "export_criterion_two_c")
     cfg = load_criterion_two()
 
     def sources(arm: Arm, subject: str) -> tuple[str, str]:
@@ -143,4 +147,4 @@ def export_criterion_two_c(
         return header, source
 
     return export_arm_sources(directory, ("armposture_c2.h", "armposture_c2.c"), sources,
-                              side=side, body_mass=body_mass, height=height)
+                              side, body)

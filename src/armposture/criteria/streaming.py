@@ -67,6 +67,7 @@ from ..kinematics import ik_kernel as K
 from ..kinematics.geometry import LIMIT_TOLERANCE
 from ..kinematics.reach import unreachable
 from ..kinematics.swivel import FAST_SCALAR, GEOMETRY_TOLERANCE, swivel_angle
+from ..model.anthropometry import DEFAULT_HEIGHT
 from .config import load_combined, load_criterion_one, load_criterion_two
 from .criterion_one import TARGET_TOLERANCE, closed_form_kernel
 from .target import mouth_target
@@ -184,7 +185,7 @@ class SwivelStream:
         criterion: str = "one",
         *,
         target: Any = None,
-        height: float = 1.75,
+        height: float = DEFAULT_HEIGHT,
         initial_swivel: float | None = None,
         weight: float | None = None,
         filter: str = "butterworth",

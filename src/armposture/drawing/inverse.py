@@ -42,10 +42,11 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from .._validation import (
+    CheckedFields,
+    Real,
     as_choice,
     as_float,
     as_vectors,
-    check_fields,
     check_instance,
     check_tolerance,
 )
@@ -86,7 +87,7 @@ _K = np.fft.rfftfreq(_SAMPLES, d=1.0 / _SAMPLES)[:, None]
 
 
 @dataclass(frozen=True)
-class FigureRequest:
+class FigureRequest(CheckedFields):
     """A figure to draw.
 
     Attributes:
@@ -99,10 +100,10 @@ class FigureRequest:
         side: the drawing arm.
     """
 
-    azimuth: float
-    elevation: float
-    slant: float
-    size: float
+    azimuth: Real
+    elevation: Real
+    slant: Real
+    size: Real
     centre: Any
     side: Side = "right"
 
@@ -111,7 +112,7 @@ class FigureRequest:
         if c.shape != (3,):
             raise InputError(f"centre must have shape (3,), got {c.shape}.")
         object.__setattr__(self, "centre", c)
-        check_fields(self, azimuth="real", elevation="real", slant="real", size="real")
+        super().__post_init__()  # the typed fields
         as_choice(self.side, "FigureRequest.side", ("right", "left"))
         if not abs(self.azimuth) < np.pi / 2 or not abs(self.elevation) < np.pi / 2:
             raise InputError("azimuth and elevation must lie in (-pi/2, pi/2) [rad] (b_x > 0).")

@@ -39,6 +39,7 @@ from ..exceptions import (
     ShapeError,
     SingularConfigurationError,
 )
+from ..model.anthropometry import DEFAULT_BODY_MASS, DEFAULT_HEIGHT, DEFAULT_SEX
 from . import _ik_kernel as K
 from .angles import TWO_PI, wrap_angle
 from .feasible import (
@@ -849,11 +850,11 @@ def _is_number(value: Any, number: float) -> bool:
 def load_exo_ul7(
     side: str = "right",
     *,
-    body_mass: float = 75.0,
-    height: float = 1.75,
+    body_mass: float = DEFAULT_BODY_MASS,
+    height: float = DEFAULT_HEIGHT,
     upper_arm_length: float | None = None,
     forearm_length: float | None = None,
-    sex: str = "male",
+    sex: str = DEFAULT_SEX,
 ) -> Arm:
     """The EXO-UL7 arm with the anthropometric segment inertias of a subject.
 
@@ -877,9 +878,9 @@ def load_exo_ul7(
 
     if not isinstance(side, str) or side not in ("right", "left"):
         raise InputError(f"side must be 'right' or 'left', got {side!r}.", argument="side")
-    default = (_is_number(body_mass, 75.0) and _is_number(height, 1.75)
+    default = (_is_number(body_mass, DEFAULT_BODY_MASS) and _is_number(height, DEFAULT_HEIGHT)
                and upper_arm_length is None and forearm_length is None
-               and isinstance(sex, str) and sex == "male")
+               and isinstance(sex, str) and sex == DEFAULT_SEX)
     if default:
         model = pin.buildModelFromUrdf(str(exo.default_urdf_path(side)))
     else:

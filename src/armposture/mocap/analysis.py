@@ -51,6 +51,7 @@ import numpy as np
 
 from ..exceptions import ArmPostureError, InputError
 from ..kinematics import wrap_angle
+from ..model.anthropometry import DEFAULT_BODY_MASS, DEFAULT_HEIGHT
 from .gaps import GapReport, fill_gaps
 from .joint_centres import PRESETS, ArmMarkerMap, JointCentres, joint_centres
 from .recording import Recording
@@ -325,8 +326,8 @@ def analyse_recording(
     preset: str | ArmMarkerMap | None = None,
     *,
     max_gap_s: float = 0.25,
-    height: float = 1.75,
-    body_mass: float = 75.0,
+    height: float = DEFAULT_HEIGHT,
+    body_mass: float = DEFAULT_BODY_MASS,
     criterion_two: bool = True,
     min_run: int = 20,
     max_frames: int | None = None,

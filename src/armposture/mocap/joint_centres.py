@@ -27,12 +27,20 @@ declared lab axes otherwise.
 from __future__ import annotations
 
 from collections.abc import Iterable, Iterator
-from dataclasses import dataclass, field
-from typing import Any, ClassVar
+from dataclasses import dataclass, field, fields
+from typing import Any
 
 import numpy as np
 
-from .._validation import as_choice, as_instances, as_text, as_vectors, check_fields, check_instance
+from .._validation import (
+    CheckedFields,
+    Positive,
+    as_choice,
+    as_instances,
+    as_text,
+    as_vectors,
+    check_instance,
+)
 from ..exceptions import DegenerateFitError, InputError, ShapeError
 from .axes import base_from_lab_matrix, thorax_rotation, to_base_frame
 from .recording import Recording
@@ -64,35 +72,45 @@ def _marker_names(value: str | Iterable[Any]) -> Iterator[str]:
             yield from _marker_names(item)
 
 
-class _MarkerRule:
-    """Base of the rules: :meth:`markers` reads the fields named in ``_MARKER_FIELDS``."""
+def _marker_fields(cls: type) -> tuple[tuple[str, bool], ...]:
+    """``(name, is_tuple)`` of the fields of a rule that name markers, in field order.
 
-    _MARKER_FIELDS: ClassVar[tuple[str, ...]]
+    A field names markers when it is typed ``str`` (one marker) or as a tuple of
+    names (``tuple[str, ...]``, ``tuple[tuple[str, str, str], ...]``).
+    """
+    out = []
+    for f in fields(cls):
+        kind = str(f.type)
+        if kind == "str" or kind.startswith(("tuple[str", "tuple[tuple[str")):
+            out.append((f.name, kind != "str"))
+    return tuple(out)
+
+
+class _MarkerRule(CheckedFields):
+    """Base of the rules: the fields typed as names (``str``, tuples of ``str``) name markers.
+
+    :meth:`markers` reads those fields in their order; the number fields are typed
+    (:data:`~armposture._validation.Positive`) and checked on construction.
+    """
 
     def __post_init__(self) -> None:
-        """Check the fields: names, and the numbers marked ``metadata={"positive": True}``.
-
-        A marker field is text, or a non-empty tuple of names where it is typed so.
-        """
-        from dataclasses import fields
-
-        types = {f.name: str(f.type) for f in fields(self)}  # type: ignore[arg-type]
-        positive = [f.name for f in fields(self) if f.metadata.get("positive")]  # type: ignore[arg-type]
-        for name in self._MARKER_FIELDS:
+        """Check the fields: a marker field is text, or a non-empty tuple of names."""
+        for name, is_tuple in _marker_fields(type(self)):
             label = f"{type(self).__name__}.{name}"
             value = getattr(self, name)
-            if not types[name].startswith("tuple"):
+            if not is_tuple:
                 as_text(value, label)
                 continue
             for item in as_instances(value, label, (str, tuple, list), empty=False):
                 if not isinstance(item, str):
                     for n in as_instances(item, label, str, empty=False):
                         as_text(n, label)
-        check_fields(self, **dict.fromkeys(positive, "positive"))
+        super().__post_init__()
 
     def markers(self) -> tuple[str, ...]:
         """Names of the markers this rule reads, in the order of its fields."""
-        return tuple(n for f in self._MARKER_FIELDS for n in _marker_names(getattr(self, f)))
+        names = (getattr(self, f) for f, _ in _marker_fields(type(self)))
+        return tuple(n for value in names for n in _marker_names(value))
 
 
 @dataclass(frozen=True)
@@ -101,16 +119,12 @@ class Marker(_MarkerRule):
 
     name: str
 
-    _MARKER_FIELDS = ("name",)
-
 
 @dataclass(frozen=True)
 class Midpoint(_MarkerRule):
     """The centre is the mean of the markers ``names`` (NaN if one is missing)."""
 
     names: tuple[str, ...]
-
-    _MARKER_FIELDS = ("names",)
 
 
 @dataclass(frozen=True)
@@ -134,9 +148,7 @@ class EpicondyleOffset(_MarkerRule):
     """
 
     lateral: str
-    half_width: float = field(default=0.035, metadata={"positive": True})
-
-    _MARKER_FIELDS = ("lateral",)
+    half_width: Positive = 0.035
 
 
 @dataclass(frozen=True)
@@ -150,9 +162,7 @@ class AcromionOffset(_MarkerRule):
     """
 
     acromion: str
-    fraction: float = field(default=0.17, metadata={"positive": True})
-
-    _MARKER_FIELDS = ("acromion",)
+    fraction: Positive = 0.17
 
 
 @dataclass(frozen=True)
@@ -169,8 +179,6 @@ class FunctionalSphere(_MarkerRule):
     moving: tuple[str, ...]
     reference: tuple[str, str, str]
 
-    _MARKER_FIELDS = ("moving", "reference")
-
 
 @dataclass(frozen=True)
 class ThoraxMarkers(_MarkerRule):
@@ -180,8 +188,6 @@ class ThoraxMarkers(_MarkerRule):
     c7: str
     px: str
     t8: str
-
-    _MARKER_FIELDS = ("ij", "c7", "px", "t8")
 
 
 @dataclass(frozen=True)
@@ -203,8 +209,6 @@ class StaticClusterTrunk(_MarkerRule):
     """
 
     clusters: tuple[tuple[str, str, str], ...]
-
-    _MARKER_FIELDS = ("clusters",)
 
 
 PointRule = Marker | Midpoint | EpicondyleOffset | AcromionOffset | FunctionalSphere

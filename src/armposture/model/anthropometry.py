@@ -40,6 +40,9 @@ from ..exceptions import InputError, NonFiniteError, ShapeError
 
 __all__ = [
     "SEXES",
+    "DEFAULT_BODY_MASS",
+    "DEFAULT_HEIGHT",
+    "DEFAULT_SEX",
     "SEGMENTS",
     "DeLevaRow",
     "DE_LEVA_1996_TABLE4",
@@ -53,6 +56,12 @@ __all__ = [
 ]
 
 SEXES: tuple[str, str] = ("male", "female")
+
+#: The default subject: the committed files ``urdf/exo_ul7_{right,left}.urdf`` and
+#: the default of every function that takes a body.
+DEFAULT_BODY_MASS = 75.0  # [kg]
+DEFAULT_HEIGHT = 1.75  # [m]
+DEFAULT_SEX = "male"
 SEGMENTS: tuple[str, str, str] = ("upper_arm", "forearm", "hand")
 
 
@@ -171,7 +180,7 @@ def _check_sex(sex: object) -> str:
     return str(sex)
 
 
-def segment_lengths(height: float, sex: str = "male") -> dict[str, float]:
+def segment_lengths(height: float, sex: str = DEFAULT_SEX) -> dict[str, float]:
     """Segment lengths [m] scaled from de Leva's Table 4 by ``height / stature``.
 
     Args:
@@ -195,7 +204,7 @@ def segment_lengths(height: float, sex: str = "male") -> dict[str, float]:
 def segment_inertias(
     body_mass: float,
     height: float,
-    sex: str = "male",
+    sex: str = DEFAULT_SEX,
     *,
     upper_arm_length: float | None = None,
     forearm_length: float | None = None,

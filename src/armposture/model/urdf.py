@@ -36,15 +36,22 @@ from __future__ import annotations
 
 import math
 import os
+from collections.abc import Mapping
 from pathlib import Path
-from typing import TypedDict, Unpack
+from typing import Any, TypedDict, Unpack
 
 import numpy as np
 
 from .._validation import as_float, as_path
-from ..exceptions import ModelError
+from ..exceptions import InputError, ModelError
 from ..io_utils import atomic_write_text
-from .anthropometry import SegmentInertia, segment_inertias
+from .anthropometry import (
+    DEFAULT_BODY_MASS,
+    DEFAULT_HEIGHT,
+    DEFAULT_SEX,
+    SegmentInertia,
+    segment_inertias,
+)
 from .dh import (
     ModifiedDH,
     base_transform,
@@ -65,6 +72,7 @@ __all__ = [
     "exo_ul7_urdf",
     "write_exo_ul7_urdf",
     "ArmBody",
+    "check_arm_body",
     "default_urdf_path",
     "hand_distal_axis",
     "hand_palmar_axis",
@@ -79,10 +87,6 @@ FRAME_NAMES: tuple[str, ...] = ("shoulder", "elbow", "wrist", "hand")
 JOINT_NAMES: tuple[str, ...] = tuple(f"joint{i}" for i in range(1, 8))
 LINK_NAMES: tuple[str, ...] = ("base_link",) + tuple(f"link{i}" for i in range(1, 8))
 
-#: Subject of the committed files ``urdf/exo_ul7_{right,left}.urdf``.
-DEFAULT_BODY_MASS = 75.0  # [kg]
-DEFAULT_HEIGHT = 1.75  # [m]
-DEFAULT_SEX = "male"
 
 # URDF requires effort and velocity limits on revolute joints; armposture does not
 # use them. Nominal values, not from a source.
@@ -240,9 +244,21 @@ def _cylinder(radius: float, length: float) -> str:
 
 
 class ArmBody(TypedDict, total=False):
-    """The subject's body keywords of :func:`exo_ul7_urdf`, for functions that pass them on.
+    """The subject's body keywords, for :func:`exo_ul7_urdf` and the functions that pass them on.
 
-    Each is optional, with the default and meaning of :func:`exo_ul7_urdf`.
+    Each is optional; the defaults are the subject of the committed URDF files.
+
+    Attributes:
+        body_mass: body mass [kg] (segment masses, de Leva 1996); default
+            :data:`~armposture.model.anthropometry.DEFAULT_BODY_MASS` (75 kg).
+        height: stature [m] (segment lengths, de Leva 1996); default
+            :data:`~armposture.model.anthropometry.DEFAULT_HEIGHT` (1.75 m).
+        upper_arm_length: L1, shoulder to elbow centre [m]; None (the default) to
+            scale it from the height.
+        forearm_length: L2, elbow to wrist centre [m]; None (the default) to scale
+            it from the height.
+        sex: ``"male"`` or ``"female"`` (de Leva's two tables); default
+            :data:`~armposture.model.anthropometry.DEFAULT_SEX` (male).
     """
 
     body_mass: float
@@ -252,30 +268,38 @@ class ArmBody(TypedDict, total=False):
     sex: str
 
 
-def exo_ul7_urdf(
-    side: str = "right",
-    *,
-    body_mass: float = DEFAULT_BODY_MASS,
-    height: float = DEFAULT_HEIGHT,
-    upper_arm_length: float | None = None,
-    forearm_length: float | None = None,
-    sex: str = DEFAULT_SEX,
-) -> str:
+def check_arm_body(body: Mapping[str, Any], function: str) -> None:
+    """Refuse a keyword that is not one of :class:`ArmBody`'s.
+
+    Args:
+        body: the keywords a function received as ``**body``.
+        function: its name, for the message.
+
+    Raises:
+        InputError: an unknown keyword (``argument`` names it).
+    """
+    known = ArmBody.__annotations__
+    for key in body:
+        if key not in known:
+            raise InputError(
+                f"{function}() got an unknown body keyword {key!r}; the subject's keywords "
+                f"are {', '.join(known)}.", argument=key)
+
+
+def exo_ul7_urdf(side: str = "right", **body: Unpack[ArmBody]) -> str:
     """URDF text of one EXO-UL7 arm.
 
     Args:
         side: ``"right"`` or ``"left"``.
-        body_mass: subject's body mass [kg] (segment masses, de Leva 1996).
-        height: subject's height [m] (segment lengths, de Leva 1996).
-        upper_arm_length: L1, shoulder to elbow centre [m]; None to scale from height.
-        forearm_length: L2, elbow to wrist centre [m]; None to scale from height.
-        sex: ``"male"`` or ``"female"`` (de Leva's two tables).
+        **body: the subject (:class:`ArmBody`): ``body_mass`` [kg], ``height`` [m],
+            ``upper_arm_length`` and ``forearm_length`` [m] (None: scaled from the
+            height), ``sex``; the default subject is 75 kg, 1.75 m, male.
 
     Returns:
         The URDF document; the same arguments always give the same text.
 
     Raises:
-        InputError: unknown side or sex, or a value outside its plausible range.
+        InputError: unknown side, sex or keyword, or a value outside its plausible range.
         NonFiniteError: NaN or inf.
 
     Example:
@@ -284,8 +308,14 @@ def exo_ul7_urdf(
         True
     """
     side = check_side(side)
-    body_mass = as_float(body_mass, "body_mass", low=0.0, low_open=True, unit="kg")
-    height = as_float(height, "height", low=0.0, low_open=True, unit="m")
+    check_arm_body(body, "exo_ul7_urdf")
+    body_mass = as_float(body.get("body_mass", DEFAULT_BODY_MASS), "body_mass", low=0.0,
+                         low_open=True, unit="kg")
+    height = as_float(body.get("height", DEFAULT_HEIGHT), "height", low=0.0, low_open=True,
+                      unit="m")
+    upper_arm_length = body.get("upper_arm_length")
+    forearm_length = body.get("forearm_length")
+    sex = body.get("sex", DEFAULT_SEX)
     if upper_arm_length is not None:
         upper_arm_length = as_float(
             upper_arm_length, "upper_arm_length", low=0.0, low_open=True, unit="m"

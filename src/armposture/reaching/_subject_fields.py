@@ -14,8 +14,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["PAPER_BODIES", "SUBJECT_FIELD_KINDS", "SubjectBody", "SubjectLengths",
-           "SubjectMeasurement", "seeded_bodies"]
+from .._validation import CheckedFields, NonNegative, Positive, PositiveOrNone, Text
+from ..model.anthropometry import DEFAULT_BODY_MASS, DEFAULT_HEIGHT, DEFAULT_SEX
+
+__all__ = ["PAPER_BODIES", "SubjectBody", "SubjectLengths", "SubjectMeasurement",
+           "seeded_bodies"]
 
 
 class SubjectLengths:
@@ -84,17 +87,17 @@ def seeded_bodies(seed: int, n: int
 
 
 @dataclass(frozen=True)
-class SubjectBody:
+class SubjectBody(CheckedFields):
     """The first fields of every simulated subject: its label and body."""
 
-    name: str
-    height: float = 1.75
-    body_mass: float = 75.0
-    sex: str = "male"
+    name: Text
+    height: Positive = DEFAULT_HEIGHT
+    body_mass: Positive = DEFAULT_BODY_MASS
+    sex: Text = DEFAULT_SEX
 
 
 @dataclass(frozen=True)
-class SubjectMeasurement(SubjectLengths):
+class SubjectMeasurement(SubjectLengths, CheckedFields):
     """The last fields of every simulated subject: measurement and segment lengths.
 
     A subject class lists it first among its bases, after the posture fields'
@@ -102,18 +105,9 @@ class SubjectMeasurement(SubjectLengths):
     the fields of its bases from the last base to the first).
     """
 
-    marker_noise: float = 0.002
-    pointing_sd: float = 0.003
-    rate: float = 50.0
-    upper_arm_length: float | None = None
-    forearm_length: float | None = None
-    hand_length: float | None = None
-
-
-#: :func:`~armposture._validation.check_fields` kinds of the fields of
-#: :class:`SubjectBody` and :class:`SubjectMeasurement`.
-SUBJECT_FIELD_KINDS: dict[str, str] = {
-    "name": "text", "height": "positive", "body_mass": "positive", "sex": "text",
-    "marker_noise": "non-negative", "pointing_sd": "non-negative", "rate": "positive",
-    "upper_arm_length": "positive or None", "forearm_length": "positive or None",
-    "hand_length": "positive or None"}
+    marker_noise: NonNegative = 0.002
+    pointing_sd: NonNegative = 0.003
+    rate: Positive = 50.0
+    upper_arm_length: PositiveOrNone = None
+    forearm_length: PositiveOrNone = None
+    hand_length: PositiveOrNone = None

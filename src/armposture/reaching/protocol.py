@@ -47,7 +47,16 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .._validation import as_int, as_number_list, check_fields, check_instance
+from .._validation import (
+    CheckedFields,
+    Count,
+    NonNegativeInt,
+    Positive,
+    Real,
+    as_int,
+    as_number_list,
+    check_instance,
+)
 from ..exceptions import InputError
 
 __all__ = [
@@ -68,7 +77,7 @@ PAPER_LABELS: dict[int, int] = {t: i + 1 for i, t in enumerate(PROTOCOL_TARGETS)
 
 
 @dataclass(frozen=True)
-class WorkspaceGeometry:
+class WorkspaceGeometry(CheckedFields):
     """Geometry of the spherical workspace (lengths in metres, base frame).
 
     Attributes:
@@ -80,17 +89,15 @@ class WorkspaceGeometry:
         fingertip_offset: wrist-to-index-fingertip distance along the forearm [m].
     """
 
-    radius: float = 0.55
-    spacing: float = 0.07
-    circle_radius_spacings: float = math.sqrt(12.5)
-    grid_size: int = 10
-    shoulder_height_offset: float = 0.0
-    fingertip_offset: float = 0.19
+    radius: Positive = 0.55
+    spacing: Positive = 0.07
+    circle_radius_spacings: Positive = math.sqrt(12.5)
+    grid_size: Count = 10
+    shoulder_height_offset: Real = 0.0
+    fingertip_offset: Positive = 0.19
 
     def __post_init__(self) -> None:
-        check_fields(self, radius="positive", spacing="positive",
-                     circle_radius_spacings="positive", fingertip_offset="positive",
-                     grid_size="count", shoulder_height_offset="real")
+        super().__post_init__()
         if not 2 <= self.grid_size <= 10:
             raise InputError("grid_size must be 2-10 (numbers are 10 x row + column)")
         reach = self.circle_radius_spacings * self.spacing
@@ -119,7 +126,7 @@ class Target:
 
 
 @dataclass(frozen=True)
-class TrialSpec:
+class TrialSpec(CheckedFields):
     """One trial of the protocol.
 
     Attributes:
@@ -129,13 +136,10 @@ class TrialSpec:
         end: end target number.
     """
 
-    session: int
-    repeat: int
-    start: int
-    end: int
-
-    def __post_init__(self) -> None:
-        check_fields(self, session="index", repeat="index", start="count", end="count")
+    session: NonNegativeInt
+    repeat: NonNegativeInt
+    start: Count
+    end: Count
 
 
 def workspace_targets(geometry: WorkspaceGeometry | None = None) -> dict[int, Target]:

@@ -55,12 +55,15 @@ from typing import Any
 
 import numpy as np
 
-from .._validation import as_vectors, check_fields, side_sign
+from .._validation import (
+    NonNegative,
+    as_vectors,
+    side_sign,
+)
 from ..exceptions import InputError
 from ..kinematics.swivel import swivel_angle
 from ..model.anthropometry import check_height
 from ._subject_fields import (
-    SUBJECT_FIELD_KINDS,
     SubjectBody,
     SubjectMeasurement,
     seeded_bodies,
@@ -220,7 +223,7 @@ class _SoechtingFlandersPosture(SubjectBody):
     """The posture fields of :class:`IndependentSubject` (after the body fields)."""
 
     offsets_deg: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 0.0)
-    trial_sd_deg: float = DEFAULT_TRIAL_SD_DEG
+    trial_sd_deg: NonNegative = DEFAULT_TRIAL_SD_DEG
 
 
 @dataclass(frozen=True)
@@ -238,7 +241,7 @@ class IndependentSubject(SubjectMeasurement, _SoechtingFlandersPosture):
     """
 
     def __post_init__(self) -> None:
-        check_fields(self, **SUBJECT_FIELD_KINDS, trial_sd_deg="non-negative")
+        super().__post_init__()
         check_height(self.height)
 
     model = INDEPENDENT_MODEL

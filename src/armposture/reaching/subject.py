@@ -44,11 +44,17 @@ from typing import Protocol
 
 import numpy as np
 
-from .._validation import as_generator, as_int, as_vectors, check_fields, check_instance
+from .._validation import (
+    NonNegative,
+    Real,
+    as_generator,
+    as_int,
+    as_vectors,
+    check_instance,
+)
 from ..exceptions import InputError
 from ..trajectories import minimum_jerk
 from ._subject_fields import (
-    SUBJECT_FIELD_KINDS,
     SubjectBody,
     SubjectMeasurement,
     seeded_bodies,
@@ -113,9 +119,9 @@ class _LoweredCriterionOne(SubjectBody):
     """The posture fields of :class:`SubjectModel` (after the body fields)."""
 
     lowering: tuple[float, float, float] = (math.radians(20.0), 0.0, 0.0)
-    hysteresis: float = 0.15
-    bump: float = math.radians(10.0)
-    trial_sd: float = math.radians(3.75)
+    hysteresis: NonNegative = 0.15
+    bump: Real = math.radians(10.0)
+    trial_sd: NonNegative = math.radians(3.75)
 
 
 @dataclass(frozen=True)
@@ -139,10 +145,6 @@ class SubjectModel(SubjectMeasurement, _LoweredCriterionOne):
         upper_arm_length, forearm_length, hand_length: segments [m] (None: from
             height, Drillis and Contini).
     """
-
-    def __post_init__(self) -> None:
-        check_fields(self, **SUBJECT_FIELD_KINDS, hysteresis="non-negative", bump="real",
-                     trial_sd="non-negative")
 
 
 

@@ -34,7 +34,7 @@ from .gimbals import (
     rot_z,
 )
 from .identification import identify_ps_axis
-from .inmotion3 import PAPER_PS_AXIS, PSAxisParameters, spatial_jacobian
+from .inmotion3 import CONTROL_RATE, PAPER_PS_AXIS, PSAxisParameters, spatial_jacobian
 from .pointing import (
     listing_rotvec,
     matrix_relative_to_primary,
@@ -91,6 +91,7 @@ __all__ = [
     "simulate_trials",
     "PSAxisParameters",
     "PAPER_PS_AXIS",
+    "CONTROL_RATE",
     "spatial_jacobian",
     "Condition",
     "TABLE_I_CONDITIONS",

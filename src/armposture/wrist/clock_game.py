@@ -55,20 +55,25 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from .._validation import (
+    CheckedFields,
+    Count,
+    NonNegative,
+    Positive,
+    Real,
+    Text,
     as_array,
     as_flag,
     as_float,
     as_generator,
     as_int,
     as_vectors,
-    check_fields,
     check_instance,
 )
 from ..exceptions import InputError
 from ..trajectories import minimum_jerk as min_jerk  # the library's one profile, old name kept
 from .donders import torsion_on_surface
 from .gimbals import robot_angles_from_matrix, robot_matrix
-from .inmotion3 import PSAxisParameters
+from .inmotion3 import CONTROL_RATE, PSAxisParameters
 from .pointing import rotvec_with_torsion
 from .rotations import matrix_from_rotvec, rotvec_from_matrix
 
@@ -106,7 +111,7 @@ def clock_targets(n_targets: int = 8, amplitude: float = np.radians(30.0)) -> np
 
 
 @dataclass(frozen=True)
-class ClockGame:
+class ClockGame(CheckedFields):
     """Timing of the clock game.
 
     Attributes:
@@ -117,15 +122,11 @@ class ClockGame:
         rate: sampling rate [Hz] (100 hand-held IMU, 200 robot).
     """
 
-    n_targets: int = 8
-    amplitude: float = float(np.radians(30.0))
-    movement_time: float = 0.8
-    dwell: float = 0.3
-    rate: float = 100.0
-
-    def __post_init__(self) -> None:
-        check_fields(self, n_targets="count", amplitude="real", movement_time="positive",
-                     dwell="non-negative", rate="positive")
+    n_targets: Count = 8
+    amplitude: Real = float(np.radians(30.0))
+    movement_time: Positive = 0.8
+    dwell: NonNegative = 0.3
+    rate: Positive = 100.0
 
     def out_and_back(self) -> np.ndarray:
         """Profile ``s(t)`` in ``[0, 1]`` of one out-and-back movement, shape ``(m,)``."""
@@ -184,7 +185,7 @@ def robot_torsional_stiffness(
 
 
 @dataclass(frozen=True)
-class SimulatedSubject:
+class SimulatedSubject(CheckedFields):
     """A simulated subject with a personal Donders surface.
 
     Attributes:
@@ -201,16 +202,15 @@ class SimulatedSubject:
             coefficients (C5 SD per trial 0.12 at 1.5 Hz, 0.08 at 5 Hz).
     """
 
-    name: str
+    name: Text
     coefficients: tuple[float, ...]
-    thickness_deg: float = 2.0
-    style_sd: float = 0.03
-    preference_stiffness: float = 0.3
-    noise_bandwidth: float = 1.5
+    thickness_deg: NonNegative = 2.0
+    style_sd: NonNegative = 0.03
+    preference_stiffness: NonNegative = 0.3
+    noise_bandwidth: Positive = 1.5
 
     def __post_init__(self) -> None:
-        check_fields(self, name="text", thickness_deg="non-negative", style_sd="non-negative",
-                     preference_stiffness="non-negative", noise_bandwidth="positive")
+        super().__post_init__()
         if len(self.coefficients) != 6:
             raise InputError(f"coefficients must be C1..C6 (6 values), got {self.coefficients}.")
         if not 0 <= self.thickness_deg < 20:
@@ -367,7 +367,7 @@ def twist_sensitivity(
     kw = np.asarray(preference_stiffness, float).ravel()
     if kw.size == 0 or not np.all(kw > 0):
         raise InputError("preference_stiffness must be positive values [N m/rad].")
-    game = game or ClockGame(rate=200.0)
+    game = game or ClockGame(rate=CONTROL_RATE)
     out: dict[str, np.ndarray] = {"K_w": kw}
     for j, (name, k_r) in enumerate(robot_stiffness.items()):
         means = np.zeros((kw.size, len(subjects)))

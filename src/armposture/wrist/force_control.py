@@ -43,9 +43,17 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from .._validation import as_array, as_flag, as_float, check_fields
+from .._validation import (
+    CheckedFields,
+    NonNegative,
+    PositiveOrNone,
+    Text,
+    as_array,
+    as_flag,
+    as_float,
+)
 from ..exceptions import InputError, TrajectoryError
-from .inmotion3 import PAPER_PS_AXIS, PSAxisParameters
+from .inmotion3 import CONTROL_RATE, PAPER_PS_AXIS, PSAxisParameters
 
 __all__ = [
     "Condition",
@@ -69,7 +77,7 @@ __all__ = [
 
 
 @dataclass(frozen=True)
-class Condition:
+class Condition(CheckedFields):
     """A control condition of Table I.
 
     Attributes:
@@ -78,12 +86,12 @@ class Condition:
         force_gain: ``K_P`` of eq 5 [1/(kg m^2)], or None without force control.
     """
 
-    name: str
+    name: Text
     gravity_compensation: bool
-    force_gain: float | None = None
+    force_gain: PositiveOrNone = None
 
     def __post_init__(self) -> None:
-        check_fields(self, name="text", force_gain="positive or None")
+        super().__post_init__()
         object.__setattr__(self, "gravity_compensation",
                            as_flag(self.gravity_compensation, "Condition.gravity_compensation"))
 
@@ -318,7 +326,7 @@ class UnmodelledFriction:
 
 
 @dataclass(frozen=True)
-class HumanImpedance:
+class HumanImpedance(CheckedFields):
     """The user as an impedance tracking a planned PS trajectory.
 
     ``tau_user = K (q_plan - q) + D (q_plan' - q')``.
@@ -328,11 +336,8 @@ class HumanImpedance:
         damping: ``D`` [N m s/rad].
     """
 
-    stiffness: float = 30.0
-    damping: float = 1.0
-
-    def __post_init__(self) -> None:
-        check_fields(self, stiffness="non-negative", damping="non-negative")
+    stiffness: NonNegative = 30.0
+    damping: NonNegative = 1.0
 
 
 @dataclass(frozen=True)
@@ -364,7 +369,7 @@ def simulate_ps_axis(
     q_plan,
     condition: Condition,
     *,
-    control_rate: float = 200.0,
+    control_rate: float = CONTROL_RATE,
     robot: PSAxisParameters = PAPER_PS_AXIS,
     estimates: PSAxisParameters = PAPER_PS_AXIS,
     human: HumanImpedance | None = None,

@@ -54,6 +54,7 @@ from .._validation import (
 from ..exceptions import DegenerateFitError, InputError, ShapeError
 from .force_control import GC, Condition, HumanImpedance, UnmodelledFriction, simulate_ps_axis
 from .inmotion3 import (
+    CONTROL_RATE,
     PAPER_PS_AXIS,
     PSAxisParameters,
     handle_wrench_for_ps_torque,
@@ -268,7 +269,7 @@ def simulate_backdriven_test(
     robot: PSAxisParameters = PAPER_PS_AXIS,
     estimates: PSAxisParameters = PAPER_PS_AXIS,
     duration: float = 10.0,
-    rate: float = 200.0,
+    rate: float = CONTROL_RATE,
     delay_steps: int = 1,
     sensor_noise: float = 0.01,
     sensor_bias: float | None = None,
@@ -414,7 +415,7 @@ def identify_ps_axis(
     robot: PSAxisParameters = PAPER_PS_AXIS,
     n_trials: int = 5,
     duration: float = 10.0,
-    rate: float = 200.0,
+    rate: float = CONTROL_RATE,
     delay_steps: int = 1,
     cutoff: float = 8.0,
     sensor_noise: float = 0.01,

@@ -70,7 +70,14 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .._validation import as_array, as_vectors, check_fields, check_instance
+from .._validation import (
+    CheckedFields,
+    Positive,
+    Real,
+    as_array,
+    as_vectors,
+    check_instance,
+)
 from ..exceptions import InputError
 from .gimbals import rot_x, rot_y, rot_z
 
@@ -78,6 +85,7 @@ __all__ = [
     "InMotion3Geometry",
     "PSAxisParameters",
     "PAPER_PS_AXIS",
+    "CONTROL_RATE",
     "DistalLoad",
     "PAPER_DISTAL_LOAD",
     "ps_coupling_torque",
@@ -94,24 +102,25 @@ __all__ = [
 
 GRAVITY = 9.81
 
+CONTROL_RATE = 200.0
+"""Rate of the robot's control software [Hz]: the F/T sensor is sampled and the control
+law runs at 200 Hz (paper 001, section II). The default sampling rate of every
+simulated robot trial."""
+
 
 @dataclass(frozen=True)
-class InMotion3Geometry:
+class InMotion3Geometry(CheckedFields):
     """Lengths of Fig 4 of paper 001 [m] (placement: see the module docstring)."""
 
-    a: float = 0.062
-    b: float = 0.158
-    c: float = 0.022
-    d: float = 0.120
-    l: float = 0.100  # noqa: E741 (the paper's name)
-
-    def __post_init__(self) -> None:
-        check_fields(self, a="positive", b="positive", c="positive", d="positive",
-                     l="positive")
+    a: Positive = 0.062
+    b: Positive = 0.158
+    c: Positive = 0.022
+    d: Positive = 0.120
+    l: Positive = 0.100  # noqa: E741 (the paper's name)
 
 
 @dataclass(frozen=True)
-class PSAxisParameters:
+class PSAxisParameters(CheckedFields):
     """Dynamics of the pronation/supination axis (eq 1 restricted to PS).
 
     Attributes:
@@ -123,14 +132,10 @@ class PSAxisParameters:
             controller's estimate it is unused: eq 5 has no such term.
     """
 
-    inertia: float = 0.012
-    damping: float = 0.055
-    gravity: float = 2.254
-    offset: float = 0.0
-
-    def __post_init__(self) -> None:
-        # finite numbers; any sign (an identification may return a negative estimate)
-        check_fields(self, inertia="real", damping="real", gravity="real", offset="real")
+    inertia: Real = 0.012
+    damping: Real = 0.055
+    gravity: Real = 2.254
+    offset: Real = 0.0
 
 
 #: The values identified in paper 001: g_PS (III-B, Fig 6); tau_0, b_PS, B_PS
@@ -139,7 +144,7 @@ PAPER_PS_AXIS = PSAxisParameters(offset=0.219)
 
 
 @dataclass(frozen=True)
-class DistalLoad:
+class DistalLoad(CheckedFields):
     """The parts moved by AA and FE, as seen from the PS axis (module docstring).
 
     Attributes:
@@ -151,12 +156,9 @@ class DistalLoad:
             (default ``l`` of Fig 4; our placement).
     """
 
-    gravity_moment: float = 2.254 / 10.0
-    inertia: float = 0.012 / 10.0
-    com_distance: float = 0.100
-
-    def __post_init__(self) -> None:
-        check_fields(self, gravity_moment="real", inertia="real", com_distance="real")
+    gravity_moment: Real = 2.254 / 10.0
+    inertia: Real = 0.012 / 10.0
+    com_distance: Real = 0.100
 
 
 #: The coupling read from paper 001 (one tenth of the PS terms; module docstring).

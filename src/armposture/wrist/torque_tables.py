@@ -62,6 +62,7 @@ from .force_control import (
     simulate_ps_axis,
 )
 from .inmotion3 import (
+    CONTROL_RATE,
     PAPER_DISTAL_LOAD,
     PAPER_PS_AXIS,
     DistalLoad,
@@ -106,7 +107,7 @@ def ps_task_plan(
     target_dwell: float = 0.15,
     centre_dwell: float = 0.5,
     n_pairs: int = 3,
-    rate: float = 200.0,
+    rate: float = CONTROL_RATE,
 ) -> np.ndarray:
     """Planned PS angle of the 1-DOF task [rad], shape ``(n,)``.
 
@@ -148,7 +149,7 @@ def clock_task_joints(
     *,
     robot: PSAxisParameters = PAPER_PS_AXIS,
     estimates: PSAxisParameters = PAPER_PS_AXIS,
-    rate: float = 200.0,
+    rate: float = CONTROL_RATE,
     n_targets: int = 8,
 ) -> np.ndarray:
     """Joint trajectories ``(q_PS, q_AA, q_FE)`` of one clock-game trial [rad].
@@ -232,7 +233,7 @@ class _TableSettings:
     conditions: tuple[Condition, ...] = TABLE_I_CONDITIONS
     robot: PSAxisParameters = PAPER_PS_AXIS
     estimates: PSAxisParameters = PAPER_PS_AXIS
-    rate: float = 200.0
+    rate: float = CONTROL_RATE
     sensor_noise: float = 0.005
     n_pairs: int = 3
     n_targets: int = 8
