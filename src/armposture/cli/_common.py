@@ -32,6 +32,7 @@ __all__ = [
     "add_arm_options",
     "add_study_options",
     "add_study_subcommand",
+    "add_side_option",
     "at_data_row",
     "folder",
     "final_path",
@@ -78,11 +79,16 @@ def add_subcommand(subparsers: argparse._SubParsersAction, name: str, *, help: s
     )
 
 
+def add_side_option(p: argparse.ArgumentParser, help: str) -> None:
+    """``--side right|left`` (default right); ``help`` says what the side is of."""
+    p.add_argument("--side", choices=("right", "left"), default="right",
+                   help=f"{help} (default right)")
+
+
 def add_arm_options(p: argparse.ArgumentParser, *, height_help: str = "body height [m] "
                     "(1.75)") -> None:
     """``--side``, ``--mass`` and ``--height``: which EXO-UL7 arm, scaled to whom."""
-    p.add_argument("--side", choices=("right", "left"), default="right",
-                   help="which EXO-UL7 arm (default right)")
+    add_side_option(p, "which EXO-UL7 arm")
     p.add_argument("--mass", type=float, default=75.0,
                    help="body mass [kg]: segment masses and inertias (75)")
     p.add_argument("--height", type=float, default=1.75, help=height_help)

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import argparse
 
-from ._common import add_study_subcommand
+from ._common import add_side_option, add_study_subcommand
 
 DESCRIPTION = """\
 The drawing study of Soechting and Terzuolo (1986): random sinusoidal arm-angle
@@ -38,8 +38,7 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
         description=DESCRIPTION, examples=EXAMPLES,
         quick_help="small version: a 30-deg phase grid x 20 draws (a few seconds)",
         seed_help="seed of the random draws (default 0)")
-    p.add_argument("--side", choices=("right", "left"), default="right",
-                   help="drawing arm for the inverse (default right)")
+    add_side_option(p, "drawing arm for the inverse")
     p.set_defaults(func=run)
 
 
