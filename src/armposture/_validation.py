@@ -21,6 +21,7 @@ The rules, in the order they are checked:
 from __future__ import annotations
 
 import dataclasses
+import inspect
 import math
 import numbers
 import operator
@@ -49,6 +50,7 @@ __all__ = [
     "side_sign",
     "check_fields",
     "CheckedFields",
+    "declared_kinds",
     "FieldKind",
     "Positive",
     "NonNegative",
@@ -383,7 +385,6 @@ def check_fields(obj: Any, **kinds: str) -> None:
         object.__setattr__(obj, field_name, check(value, f"{cls}.{field_name}", **options))
 
 
-
 class FieldKind(str):
     """A :func:`check_fields` kind carried by an ``Annotated`` field type."""
 
@@ -409,8 +410,10 @@ def _annotation(cls: type, name: str) -> Any:
     field and is passed over.
     """
     for klass in cls.__mro__:
-        declared = vars(klass).get("__annotations__", {})
-        if name in declared and "__dataclass_fields__" in vars(klass):
+        if "__dataclass_fields__" not in vars(klass):
+            continue
+        declared = inspect.get_annotations(klass)
+        if name in declared:
             value = declared[name]
             if not isinstance(value, str):
                 return value
@@ -454,7 +457,7 @@ class CheckedFields:
     :data:`Real`, :data:`Count` (``int`` >= 1), :data:`NonNegativeInt`, :data:`Text`,
     :data:`PositiveOrNone` or :data:`CountOrNone` is checked by :func:`check_fields`
     on construction (and by :func:`dataclasses.replace`) and replaced by its clean
-    value. A subclass with more checks calls ``super().__post_init__()`` first.
+    value. A subclass with more checks calls ``super().__post_init__()``.
     """
 
     def __post_init__(self) -> None:

@@ -80,7 +80,7 @@ def _marker_fields(cls: type) -> tuple[tuple[str, bool], ...]:
     """
     out = []
     for f in fields(cls):
-        kind = str(f.type)
+        kind = "str" if f.type is str else str(f.type)  # a string under postponed annotations
         if kind == "str" or kind.startswith(("tuple[str", "tuple[tuple[str")):
             out.append((f.name, kind != "str"))
     return tuple(out)
