@@ -64,10 +64,21 @@ def _reach(rate=100.0, duration=0.6):
 needs_cc = pytest.mark.skipif(shutil.which("cc") is None, reason="no C compiler 'cc' on PATH")
 
 
-@needs_cc
-def test_compiled_candidates_equal_the_numpy_path(tmp_path, monkeypatch):
+@pytest.fixture
+def arm(tmp_path, monkeypatch):
+    """The right arm, with a fresh ARMPOSTURE_CACHE (the kernel is compiled anew)."""
     monkeypatch.setenv("ARMPOSTURE_CACHE", str(tmp_path))
-    arm = armposture.load_exo_ul7("right")
+    return armposture.load_exo_ul7("right")
+
+
+@pytest.fixture
+def stepper(arm):
+    """The Criterion II stepper of ``arm`` on the compiled kernel."""
+    return GreedyStepper(arm, load_criterion_two(), native=True)
+
+
+@needs_cc
+def test_compiled_candidates_equal_the_numpy_path(arm):
     cfg = load_criterion_two()
     native = GreedyStepper(arm, cfg, native=True)
     plain = GreedyStepper(arm, cfg, native=False)
@@ -89,12 +100,9 @@ def test_compiled_candidates_equal_the_numpy_path(tmp_path, monkeypatch):
 
 
 @needs_cc
-def test_compiled_branch_choice_is_the_one_of_arm_inverse(tmp_path, monkeypatch):
+def test_compiled_branch_choice_is_the_one_of_arm_inverse(arm, stepper):
     """The C prepare step picks the branch Arm.inverse picks with q_reference (limits
     ignored) and unwraps it to within pi of the previous joints, as the NumPy path."""
-    monkeypatch.setenv("ARMPOSTURE_CACHE", str(tmp_path))
-    arm = armposture.load_exo_ul7("right")
-    stepper = GreedyStepper(arm, load_criterion_two(), native=True)
     rng = np.random.default_rng(17)
     checked = 0
     for _ in range(40):
@@ -117,13 +125,10 @@ def test_compiled_branch_choice_is_the_one_of_arm_inverse(tmp_path, monkeypatch)
 
 
 @needs_cc
-def test_the_step_in_c_is_the_python_search_on_the_same_kernel(tmp_path, monkeypatch):
+def test_the_step_in_c_is_the_python_search_on_the_same_kernel(arm, stepper):
     """armposture_c2_step (the whole greedy step in C, its state in the caller's
     buffer) against GreedyStepper._search on the compiled kernel: the same bits; and
     the state it leaves is the next step's."""
-    monkeypatch.setenv("ARMPOSTURE_CACHE", str(tmp_path))
-    arm = armposture.load_exo_ul7("right")
-    stepper = GreedyStepper(arm, load_criterion_two(), native=True)
     rng = np.random.default_rng(29)
     compared = 0
     for _ in range(60):
@@ -158,9 +163,7 @@ def test_the_step_in_c_is_the_python_search_on_the_same_kernel(tmp_path, monkeyp
 
 
 @needs_cc
-def test_compiled_evaluation_grows_past_its_buffers(tmp_path, monkeypatch):
-    monkeypatch.setenv("ARMPOSTURE_CACHE", str(tmp_path))
-    arm = armposture.load_exo_ul7("right")
+def test_compiled_evaluation_grows_past_its_buffers(arm):
     cfg = load_criterion_two()
     native = GreedyStepper(arm, cfg, native=True)
     plain = GreedyStepper(arm, cfg, native=False)
@@ -185,9 +188,7 @@ def test_compiled_evaluation_grows_past_its_buffers(tmp_path, monkeypatch):
 
 
 @needs_cc
-def test_criterion_two_is_the_same_with_and_without_the_compiled_kernel(tmp_path, monkeypatch):
-    monkeypatch.setenv("ARMPOSTURE_CACHE", str(tmp_path))
-    arm = armposture.load_exo_ul7("right")
+def test_criterion_two_is_the_same_with_and_without_the_compiled_kernel(arm, monkeypatch):
     t, w = _reach()
     with_native = criterion_two(arm, t, w, -0.3)
     monkeypatch.setenv("ARMPOSTURE_NATIVE", "0")
