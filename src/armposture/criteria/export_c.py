@@ -648,6 +648,7 @@ def export_arm_sources(
     sources: Callable[[Arm, str], tuple[str, str]],
     side: str,
     body: ArmBody,
+    exporter: str,
 ) -> tuple[Path, Path]:
     """Write a header and a C source generated for the EXO-UL7 of a subject.
 
@@ -663,7 +664,8 @@ def export_arm_sources(
             ``"EXO-UL7 right arm, body mass 75 kg, height 1.75 m"``.
         side: ``"right"`` or ``"left"``.
         body: the subject's keywords of :func:`armposture.load_exo_ul7`
-            (:class:`~armposture.model.urdf.ArmBody`).
+            (:class:`~armposture.model.urdf.ArmBody`), checked here.
+        exporter: the public function's name, for the message of a bad keyword.
 
     Returns:
         The paths of the header and the source.
@@ -675,6 +677,7 @@ def export_arm_sources(
     from ..kinematics import load_exo_ul7
 
     out = as_path(directory, "directory")
+    check_arm_body(body, exporter)
     arm = load_exo_ul7(side, **body)
     subject = (f"EXO-UL7 {side} arm, body mass {body.get('body_mass', DEFAULT_BODY_MASS):g} kg, "
                f"height {body.get('height', DEFAULT_HEIGHT):g} m")
@@ -714,7 +717,6 @@ def export_c(
     Raises:
         InputError: a bad directory (None, not a path), side or body keyword.
     """
-    check_arm_body(body, "export_c")
     height = body.get("height", DEFAULT_HEIGHT)
 
     def sources(arm: Arm, subject: str) -> tuple[str, str]:
@@ -727,4 +729,4 @@ def export_c(
         return generate_sources(expr, description)
 
     return export_arm_sources(directory, ("armposture_swivel.h", "armposture_swivel.c"),
-                              sources, side, body)
+                              sources, side, body, "export_c")

@@ -19,7 +19,7 @@ from typing import TYPE_CHECKING, Unpack
 
 import numpy as np
 
-from ..model.urdf import ArmBody, check_arm_body
+from ..model.urdf import ArmBody
 from .config import load_criterion_two
 from .criterion_two import GreedyStepper
 from .export_c import c_array, export_arm_sources
@@ -121,7 +121,6 @@ def export_criterion_two_c(
     """
     from .. import __version__
 
-    check_arm_body(body, "export_criterion_two_c")
     cfg = load_criterion_two()
 
     def sources(arm: Arm, subject: str) -> tuple[str, str]:
@@ -147,4 +146,4 @@ def export_criterion_two_c(
         return header, source
 
     return export_arm_sources(directory, ("armposture_c2.h", "armposture_c2.c"), sources,
-                              side, body)
+                              side, body, "export_criterion_two_c")

@@ -55,11 +55,7 @@ from typing import Any
 
 import numpy as np
 
-from .._validation import (
-    NonNegative,
-    as_vectors,
-    side_sign,
-)
+from .._validation import NonNegative, as_vectors, side_sign
 from ..exceptions import InputError
 from ..kinematics.swivel import swivel_angle
 from ..model.anthropometry import check_height
