@@ -314,8 +314,6 @@ def fetch_ue_adl(
         DataFileError: no manifest, a local file with a wrong checksum, or a file that
             cannot be obtained (the message says which and what was tried).
     """
-    from ._validation import as_flag
-
     download = as_flag(download, "download")
     local = ue_adl_folder()
     if manifest is None:

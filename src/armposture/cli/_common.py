@@ -49,9 +49,6 @@ __all__ = [
     "summary",
 ]
 
-#: The arm's base frame, as every help text states it.
-BASE_FRAME = "origin at the shoulder centre, x right, y forward, z up, in metres"
-
 _T = TypeVar("_T")
 
 

@@ -54,29 +54,27 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Generate the URDF and write it to ``args.output`` (``-``: standard output)."""
-    from ..model.urdf import exo_ul7_urdf, write_exo_ul7_urdf
-
-    kwargs = dict(
-        body_mass=args.mass,
-        height=args.height,
-        upper_arm_length=args.upper_arm,
-        forearm_length=args.forearm,
-        sex=args.sex,
-    )
-    import re
-
+    from .._validation import as_path
+    from ..io_utils import atomic_write_text
+    from ..model.anthropometry import segment_inertias
+    from ..model.urdf import exo_ul7_urdf
     from ._common import summary
 
-    text = exo_ul7_urdf(args.side, **kwargs)
-    lengths = re.findall(r"L1=([\d.]+) m, L2=([\d.]+) m", text)
+    text = exo_ul7_urdf(args.side, body_mass=args.mass, height=args.height,
+                        upper_arm_length=args.upper_arm, forearm_length=args.forearm,
+                        sex=args.sex)
+    # the lengths the URDF was built with (its arguments are checked by now)
+    segs = segment_inertias(args.mass, args.height, args.sex,
+                            upper_arm_length=args.upper_arm, forearm_length=args.forearm)
     if args.output == "-":
         sys.stdout.write(text)
         sys.stdout.flush()
         where = "standard output"
     else:
-        where = str(write_exo_ul7_urdf(args.output, args.side, **kwargs))
-    summary("urdf", f"{args.side} arm for {args.mass:g} kg, {args.height:g} m"
-                    + (f" (L1 {float(lengths[0][0]):.4f} m, L2 {float(lengths[0][1]):.4f} m)"
-                       if lengths else "")
-                    + f", written to {where}")
+        path = as_path(args.output, "path")
+        atomic_write_text(path, text)
+        where = str(path)
+    summary("urdf", f"{args.side} arm for {args.mass:g} kg, {args.height:g} m (L1 "
+                    f"{segs['upper_arm'].length:.4f} m, L2 {segs['forearm'].length:.4f} m), "
+                    f"written to {where}")
     return 0
