@@ -447,10 +447,13 @@ class ArmViewer:
         row = 0.5 * (len(names) - 1) - names.index(name)
         return target + (0.85 * radius + 0.55 * LABEL_SIZE) * right + row * 0.55 * LABEL_SIZE * up
 
-    def _leader(self, name: str, q: np.ndarray, radius: float | None = None) -> np.ndarray:
-        """The transform of the line from posture ``name``'s label to its elbow at ``q``."""
+    def _leader(self, name: str, q: np.ndarray, radius: float) -> np.ndarray:
+        """The transform of the line from posture ``name``'s label to its elbow at ``q``.
+
+        ``radius`` is :meth:`_scene_radius`, computed once by the caller.
+        """
         right, _, _ = self._view_axes()
-        anchor = self._label_anchor(name, self._scene_radius() if radius is None else radius)
+        anchor = self._label_anchor(name, radius)
         return _segment(anchor - 0.5 * LABEL_SIZE * right, self._anchor(q))
 
     def _view_axes(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -783,13 +786,14 @@ class ArmViewer:
             self.add_posture(name, traj[0], elbow_circle=elbow_circle and len(self._frames) >= 3,
                              manipulability=manipulability)
         anim = Animation(default_framerate=fps)
+        scene_radius = self._scene_radius()  # the scene is complete: once, not per frame
         for i in range(lengths.pop()):
             for name, traj in trajs.items():
                 with anim.at_frame(self._root["postures"][name]["joints"], i) as frame:
                     for j, placement in enumerate(self._placements(traj[i])[1:], start=1):
                         frame[self.model.names[j]].set_transform(placement)
                 with anim.at_frame(self._root["postures"][name], i) as frame:
-                    _animate_transform(frame["leader"], self._leader(name, traj[i]))
+                    _animate_transform(frame["leader"], self._leader(name, traj[i], scene_radius))
                 ann = self._root["annotations"][name]
                 if elbow_circle and len(self._frames) >= 3:
                     centre, u, v, n, radius = self._circle_frame(traj[i])
