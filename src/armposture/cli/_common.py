@@ -34,6 +34,7 @@ __all__ = [
     "add_study_subcommand",
     "add_side_option",
     "at_data_row",
+    "errors_at_data_row",
     "folder",
     "final_path",
     "finite_number",
@@ -239,6 +240,29 @@ def at_data_row(exc: Any, row: int) -> Any:
     if f"data row {row}" not in text:
         text = f"data row {row}: {text}"
     return type(exc)(text, **data)
+
+
+@contextlib.contextmanager
+def errors_at_data_row(row: int | None = None) -> Iterator[None]:
+    """Re-raise a library error of the block as :func:`at_data_row` of its input row.
+
+    Args:
+        row: the 1-based data row the block is about; None: the row of the sample
+            the error names (its ``index``); an error that names none passes unchanged.
+
+    (Per-row loops keep a plain ``try``: this is for whole-trajectory calls.)
+    """
+    from ..exceptions import ArmPostureError
+
+    try:
+        yield
+    except ArmPostureError as exc:
+        if row is None:
+            index = flat_index(exc)
+            if index is None:
+                raise
+            row = index + 1
+        raise at_data_row(exc, row) from None
 
 
 @contextlib.contextmanager

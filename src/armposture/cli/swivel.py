@@ -14,6 +14,7 @@ from ._common import (
     add_arm_options,
     add_subcommand,
     at_data_row,
+    errors_at_data_row,
     finite_number,
     positive_number,
     read_failure,
@@ -488,8 +489,8 @@ def run(args: argparse.Namespace) -> int:
         load_criterion_two,
     )
     from ..criteria.filtering import check_time
-    from ..exceptions import ArmPostureError, ConfigError, InputError
-    from ._common import flat_index, summary
+    from ..exceptions import ConfigError, InputError
+    from ._common import summary
     _check_criterion_flags(args)
     data = _read(args.input)
     t = _check_rows_time(data["time"])
@@ -531,35 +532,23 @@ def run(args: argparse.Namespace) -> int:
         elif measured is not None:
             phi0 = float(measured[0])
         else:
-            try:
+            with errors_at_data_row(1):
                 phi0 = float(criterion_one(arm.shoulder, wrist[0], target, arm.reference,
                                            **lengths))
-            except ArmPostureError as exc:
-                raise at_data_row(exc, 1) from None
         config = load_criterion_two()
         if args.window_s is not None:
             import dataclasses
 
             config = dataclasses.replace(config, window_s=args.window_s, window_length=None)
-        try:
+        with errors_at_data_row():
             res = criterion_two(arm, t, wrist, phi0, config=config,
                                 on_infeasible=args.on_infeasible)
-        except ArmPostureError as exc:
-            index = flat_index(exc)
-            if index is None:
-                raise
-            raise at_data_row(exc, index + 1) from None
         moved = np.asarray(res.moved, dtype=bool)
         q, used = res.q, res.swivel
         if args.criterion == "combined":
             # Criterion I on the same (smoothed) wrist positions as Criterion II
-            try:
+            with errors_at_data_row():
                 one = criterion_one(arm.shoulder, res.wrist, target, arm.reference, **lengths)
-            except ArmPostureError as exc:
-                index = flat_index(exc)
-                if index is None:
-                    raise
-                raise at_data_row(exc, index + 1) from None
             weight = args.weight if args.weight is not None else load_combined().weight
             if args.fit_weight:
                 if measured is None:
