@@ -93,6 +93,16 @@ def test_simulated_trial_geometry_and_label():
     np.testing.assert_allclose(tr.swivel, tr.true_swivel, atol=1e-12)  # no noise
 
 
+def test_simulate_trial_refuses_a_missing_spec_or_generator():
+    subj = SubjectModel("T")
+    with pytest.raises(InputError, match=r"^spec must be a TrialSpec, got None"):
+        simulate_trial(subj, None, None)
+    with pytest.raises(InputError, match=r"^rng must be a numpy.random.Generator"):
+        simulate_trial(subj, TrialSpec(1, 1, 33, 25), None)
+    with pytest.raises(InputError, match=r"^geometry must be a WorkspaceGeometry"):
+        simulate_trial(subj, TrialSpec(1, 1, 33, 25), np.random.default_rng(0), "wide")
+
+
 def test_trial_to_trial_variability_matches_parameter():
     subj = SubjectModel("T", marker_noise=0.0, pointing_sd=0.0, hysteresis=0.0, bump=0.0)
     rng = np.random.default_rng(5)

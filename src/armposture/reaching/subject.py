@@ -266,19 +266,12 @@ def _preferred(subject: SubjectModel, fingertip: np.ndarray, mouth: np.ndarray) 
     return phi_k + d0 + dx * fingertip[..., 0] + dz * fingertip[..., 2]
 
 
-def _check_trial_arguments(subject: object, spec: object = None, rng: object = None,
-                           geometry: object = None) -> None:
-    """The subject (and, for one trial, its spec, generator and geometry) at the boundary."""
+def _check_subject(subject: object) -> None:
+    """The subject at the boundary: a SubjectModel or an object with its posture-model fields."""
     if not isinstance(subject, SubjectModel) and not all(
             hasattr(subject, k) for k in ("reach_swivel", "mouth", "l1", "l2", "rate")):
         raise InputError(f"subject must be a SubjectModel or a PostureSubject, got "
                          f"{type(subject).__name__} {subject!r:.60}")
-    if spec is None and rng is None:
-        return
-    check_instance(spec, "spec", TrialSpec)
-    as_generator(rng, "rng")
-    if geometry is not None:
-        check_instance(geometry, "geometry", WorkspaceGeometry)
 
 
 def simulate_trial(
@@ -301,7 +294,11 @@ def simulate_trial(
     Returns:
         The trial, labelled simulated.
     """
-    _check_trial_arguments(subject, spec, rng, geometry)
+    _check_subject(subject)
+    check_instance(spec, "spec", TrialSpec)
+    as_generator(rng, "rng")
+    if geometry is not None:
+        check_instance(geometry, "geometry", WorkspaceGeometry)
     if mouth is not None:
         mouth = as_vectors(mouth, "mouth")
         if mouth.shape != (3,):
@@ -378,7 +375,7 @@ def simulate_subject(
     Returns:
         The trials, session by session.
     """
-    _check_trial_arguments(subject)
+    _check_subject(subject)
     rng = np.random.default_rng(as_int(seed, "seed", low=0))
     mouth = subject.mouth()
     return [
