@@ -92,17 +92,19 @@ def test_a_paper_spread_is_written_as_the_report_writes_its_own():
 
 
 def test_the_missing_data_block_says_which_folder_was_looked_at(tmp_path, monkeypatch):
-    from armposture.report.reproduce import _data_folder, _data_folder_why
+    from armposture.report.reproduce import _data_folder
 
     empty = tmp_path / "empty"
     empty.mkdir()
     monkeypatch.setenv("ARMPOSTURE_DATA", str(empty))
-    assert _data_folder() is None
-    why = _data_folder_why()
+    folder, why = _data_folder()
+    assert folder is None
     assert why == (f"the folder named by ARMPOSTURE_DATA, {empty}, holds none of the "
                    "subfolders pyomeca/, kineticstoolkit/, rotations/, ue_adl/")
     monkeypatch.setenv("ARMPOSTURE_DATA", str(tmp_path / "nowhere"))
-    assert _data_folder_why().endswith(f"{tmp_path / 'nowhere'}, does not exist")
+    folder, why_nowhere = _data_folder()
+    assert folder is None
+    assert why_nowhere.endswith(f"{tmp_path / 'nowhere'}, does not exist")
     page = render_report([], {"quick": True, "data_folder": None, "data_folder_why": why},
                          root=tmp_path)
     text = _visible(page)

@@ -19,7 +19,7 @@ from typing import Any
 
 from .section import AGREEMENT_TOLERANCE, ONE_SEED, compare, has_paper_value
 
-__all__ = ["render_report", "format_value", "difference"]
+__all__ = ["render_report", "format_value", "difference", "NO_DATA_FOLDER"]
 
 _CSS = """
 body { font: 15px/1.5 system-ui, sans-serif; margin: 0 auto; max-width: 1100px;
@@ -375,6 +375,11 @@ def render_report(outcomes: Sequence, meta: dict, root: Path | None = None) -> s
             + "</body></html>\n")
 
 
+#: Why the report has no real recordings when no data folder is found at all.
+NO_DATA_FOLDER = ("neither the folder named by ARMPOSTURE_DATA nor ../shared/data (beside the "
+                  "working folder or the repository) exists")
+
+
 def _data_block(meta: dict) -> str:
     """Where the real recordings came from, or a "not available" block saying how to get them."""
     if "data_folder" not in meta:
@@ -383,9 +388,7 @@ def _data_block(meta: dict) -> str:
     if folder:
         return (f"<p class='meta'>Real recordings read from <code>{_esc(folder)}</code>; "
                 "everything else is simulated and labelled so.</p>")
-    why = meta.get("data_folder_why") or (
-        "neither the folder named by ARMPOSTURE_DATA nor ../shared/data (beside the working "
-        "folder or the repository) exists")
+    why = meta.get("data_folder_why") or NO_DATA_FOLDER
     return (
         "<div class='missing'><p><b>Not available: the real recordings.</b> Why: "
         f"{_esc(why)}, so the rows and figures "

@@ -415,9 +415,10 @@ def reproduce(
                 "seconds": round(elapsed, 2),
             }
             metrics = _metrics(outcomes, meta)
-            meta["data_folder"] = _data_folder()  # shown in the page, not a metric
+            # shown in the page, not a metric
+            meta["data_folder"], why = _data_folder()
             if meta["data_folder"] is None:
-                meta["data_folder_why"] = _data_folder_why()
+                meta["data_folder_why"] = why
             atomic_write_text(build / "metrics.json",
                               json.dumps(metrics, indent=2, allow_nan=False) + "\n")
             atomic_write_text(build / MARKER_FILE, "armposture report\n")
@@ -501,31 +502,28 @@ def _export_scenes(outcomes: list[StudyOutcome], build: Path, quick: bool) -> No
 DATA_SUBFOLDERS = ("pyomeca", "kineticstoolkit", "rotations", "ue_adl")
 
 
-def _data_folder() -> str | None:
-    """The folder of the real recordings when it holds them (else None: the report says so)."""
-    from ..datasets import data_folder
+def _data_folder() -> tuple[str | None, str]:
+    """The folder of the real recordings when it holds them, else None and why not.
 
-    folder = data_folder()
-    if folder is None or not folder.is_dir():
-        return None
-    return str(folder) if any((folder / s).is_dir() for s in DATA_SUBFOLDERS) else None
-
-
-def _data_folder_why() -> str:
-    """Why no folder of real recordings was found, in words for the report's reader."""
+    Returns:
+        ``(folder, "")``, or ``(None, why)`` with ``why`` in words for the report's
+        reader (the page shows it).
+    """
     import os
 
     from ..datasets import ENV_VAR, data_folder
+    from .html import NO_DATA_FOLDER
 
     folder = data_folder()
-    named = f"the folder named by {ENV_VAR}" if os.environ.get(ENV_VAR) else "the folder"
     if folder is None:
-        return (f"neither the folder named by {ENV_VAR} nor ../shared/data (beside the "
-                "working folder or the repository) exists")
+        return None, NO_DATA_FOLDER
+    named = f"the folder named by {ENV_VAR}" if os.environ.get(ENV_VAR) else "the folder"
     if not folder.is_dir():
-        return f"{named}, {folder}, does not exist"
-    return (f"{named}, {folder}, holds none of the subfolders "
-            f"{', '.join(s + '/' for s in DATA_SUBFOLDERS)}")
+        return None, f"{named}, {folder}, does not exist"
+    if not any((folder / s).is_dir() for s in DATA_SUBFOLDERS):
+        return None, (f"{named}, {folder}, holds none of the subfolders "
+                      f"{', '.join(s + '/' for s in DATA_SUBFOLDERS)}")
+    return str(folder), ""
 
 
 def _version() -> str:
