@@ -231,38 +231,15 @@ def boundary_labels(c: dict[str, Any]) -> list[int]:
     return labels
 
 
-def boundary_roots(xp: Any, c: dict[str, Any], w: Any):
-    """Candidate ends of the feasible swivel set: ``(roots, valid)``, lists of expressions.
-
-    The two roots ``atan2(B, A) +- acos(-C / rho)`` of each equation of
-    :func:`boundary_equations` (``rho = sqrt(A^2 + B^2)``); ``valid`` is 1 where
-    they exist. The exported C's driver evaluates these same formulas, only for the
-    equations with roots (``ap_roots``).
-    """
-    roots, valid = [], []
-    for A, B, C in boundary_equations(xp, c, w):
-        rho = xp.sqrt(A * A + B * B)
-        ok = (rho > 1e-15) * (C * C <= rho * rho)
-        base = xp.atan2(B, A)
-        r = K.clip_unit(-C / (rho + (rho <= 1e-15)))
-        half = xp.atan2(xp.sqrt(1.0 - r * r), r)  # acos
-        roots += [base + half, base - half]
-        valid += [ok, ok]
-    return roots, valid
-
-
 class SwivelExpressions:
     """The casadi functions of the export, for one arm and mouth target.
 
     Attributes:
         phi: ``wrist (3) -> [phi, d, u_norm, perp, q4 (elbow root +), q4 (elbow root -)]``.
-        branches: ``(wrist (3), phi) -> [q (16), ok (4), cost (4), stretch (2), gamma2 (4)]``.
-        roots: ``wrist (3) -> [roots (R), valid (R)]``.
         branches_elbow: per elbow root (+, -), ``(wrist (3), phi) -> [q (8), ok (2),
-            cost (2), stretch (1), gamma2 (2)]``: the entries of ``branches`` of that
-            elbow root (the C evaluates these).
-        roots_elbow: per elbow root (+, -), ``wrist (3) -> [roots (R/2), valid (R/2)]``:
-            the halves of ``roots``.
+            cost (2), stretch (1), gamma2 (2)]``: the joints 1-4 of that elbow root's
+            two IK branches (:func:`posture_branches`), their within-limit flags and
+            costs, the stretch norm and the shoulder discriminants.
         setup_elbow: per elbow root, ``wrist (3) -> fixed``: the part of
             ``branches_elbow`` that does not depend on the swivel angle (the wrist's
             frame, the elbow angle, its sine and cosine; casadi's
@@ -271,8 +248,11 @@ class SwivelExpressions:
             ``branches_elbow`` (the same operations on the same values; the C
             evaluates these at Criterion I's angle and at the boundary roots).
         equations_elbow: per elbow root, ``wrist (3) -> [A, B, C] x R/4`` of
-            :func:`boundary_equations`; the C computes the roots of ``roots_elbow``
-            from them, only for the equations that have roots.
+            :func:`boundary_equations`; the C computes their two roots
+            ``atan2(B, A) +- acos(-C / rho)`` (``rho = sqrt(A^2 + B^2)``), only for
+            the equations that have roots.
+        n_roots: the number ``R`` of candidate ends of the feasible swivel set (two
+            per equation, both elbow roots).
         constants: the arm's constants (:func:`arm_constants`) and the mouth.
 
     Args:
@@ -305,23 +285,12 @@ class SwivelExpressions:
         self.phi = ca.Function("armposture_internal_phi", [wv],
                                [ca.vertcat(phi, d, un, perp, *q4s)])
         qs, oks, costs, stretch, g2s = posture_branches(xp, c, w, p)
-        out = ca.vertcat(*[v for q in qs for v in q], *oks, *costs, *stretch, *g2s)
-        self.branches = ca.Function("armposture_internal_branches", [wv, p], [out])
-        roots, valid = boundary_roots(xp, c, w)
-        self.n_roots = len(roots)
-        self.roots = ca.Function("armposture_internal_roots", [wv],
-                                 [ca.vertcat(*roots, *valid)])
         # per elbow root (the driver evaluates only the elbow roots inside their limits
-        # at the candidate ends): the same expressions, split
-        half = self.n_roots // 2
+        # at the candidate ends)
         self.branches_elbow = tuple(
             ca.Function(f"armposture_internal_branches_{name}", [wv, p], [ca.vertcat(
                 *[v for q in qs[2 * e:2 * e + 2] for v in q], *oks[2 * e:2 * e + 2],
                 *costs[2 * e:2 * e + 2], stretch[e], *g2s[2 * e:2 * e + 2])])
-            for e, name in enumerate(("plus", "minus")))
-        self.roots_elbow = tuple(
-            ca.Function(f"armposture_internal_roots_{name}", [wv], [ca.vertcat(
-                *roots[e * half:(e + 1) * half], *valid[e * half:(e + 1) * half])])
             for e, name in enumerate(("plus", "minus")))
         setups, postures = [], []
         for f, name in zip(self.branches_elbow, ("plus", "minus"), strict=True):
@@ -333,6 +302,7 @@ class SwivelExpressions:
                                         [wv, p, fixed], [body]))
         self.setup_elbow, self.posture_elbow = tuple(setups), tuple(postures)
         eqs = boundary_equations(xp, c, w)
+        self.n_roots = 2 * len(eqs)
         self.equations_elbow = tuple(
             ca.Function(f"armposture_internal_equations_{name}", [wv], [ca.vertcat(
                 *[v for eq in eqs[e * len(eqs) // 2:(e + 1) * len(eqs) // 2] for v in eq])])
@@ -435,7 +405,7 @@ static int ap_posture_elbows(const double wrist[3], double phi, double q[4],
 }}
 
 /* the two roots of each equation A cos + B sin + C = 0 (eq = A, B, C per equation) that
-   has roots, as export_c.boundary_roots: atan2(B, A) +- acos(-C / rho), rho = |(A, B)|;
+   has roots: atan2(B, A) +- acos(-C / rho), rho = |(A, B)|;
    valid 1 where they exist (the roots of the others are not computed) */
 static void ap_roots(const double *eq, double *roots, double *valid) {{
     int i;

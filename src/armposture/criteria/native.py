@@ -28,7 +28,6 @@ import os
 import shutil
 import subprocess
 import tempfile
-import threading
 from collections.abc import Callable
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, TypeVar
@@ -276,17 +275,6 @@ int armposture_c2_step(armposture_c2_state *st, const double *wrist, double dt,
     }
     return 0;
 }
-
-int armposture_c2_branches(const double *wrist, double phi, double *out) {
-    const casadi_real *arg[AP_SZ_ARG];
-    casadi_real *res[AP_SZ_RES];
-    casadi_int iw[AP_SZ_IW + 1];
-    casadi_real w[AP_SZ_W + 1];
-    arg[0] = wrist;
-    arg[1] = &phi;
-    res[0] = out;
-    return casadi_f1(arg, res, iw, w, 0);
-}
 """
 
 
@@ -405,68 +393,17 @@ class CandidateEvaluator:
         vp = ctypes.c_void_p  # array addresses passed as integers: the cheapest ctypes call
         lib.armposture_c2_many.argtypes = [ctypes.c_int, vp, vp, vp, vp]
         lib.armposture_c2_many.restype = ctypes.c_int
-        lib.armposture_c2_branches.argtypes = [vp, ctypes.c_double, vp]
-        lib.armposture_c2_branches.restype = ctypes.c_int
         lib.armposture_c2_prepare.argtypes = [vp, vp]
         lib.armposture_c2_prepare.restype = ctypes.c_int
         lib.armposture_c2_step.argtypes = [vp, vp, ctypes.c_double, vp, ctypes.c_int,
                                            ctypes.c_int, ctypes.c_int, vp, vp, vp, vp]
         lib.armposture_c2_step.restype = ctypes.c_int
         self._lib = lib
-        self._many = lib.armposture_c2_many
-        self._branches = lib.armposture_c2_branches
         self.library = library
-        # Buffers owned by the evaluator, their addresses taken once (an address
-        # lookup costs about a microsecond per array and call); grown on demand. The
-        # lock keeps threads sharing this evaluator (one per arm and process) apart:
-        # ctypes releases the GIL during the call.
-        self._lock = threading.Lock()
-        self._w = np.zeros(3)
-        self._p = np.zeros(PARAMETERS)
-        self._b = np.zeros(20)
-        self._w_at = self._w.ctypes.data
-        self._p_at = self._p.ctypes.data
-        self._b_at = self._b.ctypes.data
-        self._grow(256)
-
-    def _grow(self, n: int) -> None:
-        self._phi = np.zeros(n)
-        self._out = np.zeros((n, OUTPUTS))
-        self._phi_at = self._phi.ctypes.data
-        self._out_at = self._out.ctypes.data
-
-    def evaluate(self, wrist: np.ndarray, swivels: np.ndarray, params: np.ndarray) -> np.ndarray:
-        """``(N, 17)``: cost, q, qd, qdd, tau of each candidate (cost inf outside the limits).
-
-        Args:
-            wrist: the wrist centre, shape ``(3,)`` [m].
-            swivels: candidate swivel angles, shape ``(N,)`` [rad].
-            params: the step's parameters, shape ``(19,)`` (:data:`PARAMETERS`).
-
-        Returns:
-            A new array ``(N, 17)`` (not a view of the evaluator's buffers).
-        """
-        n = swivels.size
-        with self._lock:
-            if n > self._phi.size:
-                self._grow(2 * n)
-            self._w[:] = wrist
-            self._p[:] = params
-            self._phi[:n] = swivels.reshape(-1)
-            self._many(n, self._w_at, self._phi_at, self._p_at, self._out_at)
-            return self._out[:n].copy()
 
     def workspace(self, capacity: int) -> StepWorkspace:
         """Buffers of one caller for :class:`StepWorkspace` (``capacity`` candidates)."""
         return StepWorkspace(self._lib, capacity)
-
-    def branches(self, wrist: np.ndarray, swivel: float) -> tuple[np.ndarray, np.ndarray]:
-        """Joints 1-4 of the four IK branches ``(4, 4)`` and their within-limit flags ``(4,)``."""
-        with self._lock:
-            self._w[:] = wrist
-            self._branches(self._w_at, float(swivel), self._b_at)
-            out = self._b.copy()
-        return out[:16].reshape(4, 4), out[16:] > 0.5
 
 
 class StepWorkspace:
