@@ -30,7 +30,6 @@ from typing import Any, TypeVar
 __all__ = [
     "add_subcommand",
     "add_arm_options",
-    "add_study_options",
     "add_study_subcommand",
     "add_side_option",
     "at_data_row",
@@ -92,30 +91,22 @@ def add_arm_options(p: argparse.ArgumentParser, *, height_help: str = "body heig
     p.add_argument("--height", type=float, default=1.75, help=height_help)
 
 
-def add_study_options(p: argparse.ArgumentParser, *, out_help: str, quick_help: str,
-                      seed_help: str = "seed of every random generator (default 0)",
-                      seed_option: bool = True) -> None:
-    """``-o/--out DIR`` (required, not ``-``), ``--quick`` and ``--seed`` of a study."""
-    p.add_argument("-o", "--out", required=True, metavar="DIR", type=folder,
-                   help=f"{out_help} (a folder, so not '-'; a previous armposture output "
-                        "there is replaced whole when the run succeeds)")
-    p.add_argument("--quick", action="store_true", help=quick_help)
-    if seed_option:
-        p.add_argument("--seed", type=seed, default=0, help=seed_help)
-
-
 def add_study_subcommand(subparsers: argparse._SubParsersAction, name: str, *, help: str,
                          description: str, examples: str, quick_help: str,
                          seed_help: str = "seed of every random generator (default 0)",
                          ) -> argparse.ArgumentParser:
     """A study's subcommand: :func:`add_subcommand` with ``-o DIR``, ``--quick``, ``--seed``.
 
-    The output folder holds the study's tables and figures (:func:`add_study_options`).
+    ``-o/--out`` is required and not ``-``: the folder of the study's tables and figures.
     """
     p = add_subcommand(subparsers, name, help=help, description=description,
                        examples=examples)
-    add_study_options(p, out_help="output folder of the tables and figures",
-                      quick_help=quick_help, seed_help=seed_help)
+    p.add_argument("-o", "--out", required=True, metavar="DIR", type=folder,
+                   help="output folder of the tables and figures (a folder, so not '-'; a "
+                        "previous armposture output there is replaced whole when the run "
+                        "succeeds)")
+    p.add_argument("--quick", action="store_true", help=quick_help)
+    p.add_argument("--seed", type=seed, default=0, help=seed_help)
     return p
 
 
