@@ -66,6 +66,7 @@ __all__ = [
     "as_instances",
     "as_names",
     "as_number_list",
+    "as_int_list",
 ]
 
 
@@ -323,8 +324,7 @@ def check_instance(value: Any, name: str, cls: type | tuple[type, ...]) -> Any:
     """
     if not isinstance(value, cls):
         names = " or ".join(c.__name__ for c in (cls if isinstance(cls, tuple) else (cls,)))
-        what = "None" if value is None else f"{type(value).__name__} {_describe(value)}"
-        raise InputError(f"{name} must be a {names}, got {what}.")
+        raise InputError(f"{name} must be a {names}, got {_what(value)}.")
     return value
 
 
@@ -342,10 +342,9 @@ def as_generator(value: Any, name: str = "rng") -> np.random.Generator:
         InputError: anything else (a seed, None, a legacy ``RandomState``).
     """
     if not isinstance(value, np.random.Generator):
-        what = "None" if value is None else f"{type(value).__name__} {_describe(value)}"
         raise InputError(
             f"{name} must be a numpy.random.Generator, for example "
-            f"numpy.random.default_rng(seed), got {what}."
+            f"numpy.random.default_rng(seed), got {_what(value)}."
         )
     return value
 
@@ -706,18 +705,35 @@ def as_names(
 
 
 def as_number_list(
-    value: Any, name: str, *, low: float | None = None, unit: str = ""
+    value: Any, name: str, *, low: float | None = None, low_open: bool = False, unit: str = ""
 ) -> tuple[float, ...]:
-    """Check a non-empty list of finite real numbers (scales, lever arms, seeds).
+    """Check a non-empty list of finite real numbers (scales, lever arms).
 
     Args:
         value: the numbers (a list, tuple or 1-d array).
         name: argument name used in messages (``name[i]`` for an item).
         low: smallest allowed value (None: unbounded).
+        low_open: exclude ``low`` itself.
         unit: unit used in messages.
 
     Returns:
         The numbers as a tuple of ``float``.
     """
     items = _as_list(value, name, "numbers", empty=False)
-    return tuple(as_float(v, f"{name}[{i}]", low=low, unit=unit) for i, v in enumerate(items))
+    return tuple(as_float(v, f"{name}[{i}]", low=low, low_open=low_open, unit=unit)
+                 for i, v in enumerate(items))
+
+
+def as_int_list(value: Any, name: str, *, low: int | None = None) -> tuple[int, ...]:
+    """Check a non-empty list of integers (seeds, target numbers).
+
+    Args:
+        value: the integers (a list, tuple or 1-d array).
+        name: argument name used in messages (``name[i]`` for an item).
+        low: smallest allowed value (None: unbounded).
+
+    Returns:
+        The integers as a tuple of ``int``.
+    """
+    items = _as_list(value, name, "integers", empty=False)
+    return tuple(as_int(v, f"{name}[{i}]", low=low) for i, v in enumerate(items))

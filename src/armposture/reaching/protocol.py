@@ -54,7 +54,7 @@ from .._validation import (
     Positive,
     Real,
     as_int,
-    as_number_list,
+    as_int_list,
     check_instance,
 )
 from ..exceptions import InputError
@@ -190,8 +190,7 @@ def sessions(repeats: int = 5, targets: tuple[int, ...] = PROTOCOL_TARGETS) -> l
         ``len(targets) * (len(targets) - 1) * repeats`` trials (280), session by session.
     """
     repeats = as_int(repeats, "repeats", low=1, high=1000)
-    targets = tuple(as_int(t, f"targets[{i}]", low=1)
-                    for i, t in enumerate(as_number_list(targets, "targets")))
+    targets = as_int_list(targets, "targets", low=1)
     trials: list[TrialSpec] = []
     for s, end in enumerate(targets, start=1):
         starts = [t for t in targets if t != end]

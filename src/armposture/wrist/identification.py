@@ -47,8 +47,8 @@ from .._validation import (
     as_array,
     as_float,
     as_generator,
-    as_instances,
     as_int,
+    as_int_list,
     check_instance,
 )
 from ..exceptions import DegenerateFitError, InputError, ShapeError
@@ -581,8 +581,7 @@ def recovery_robustness(
         (``<name>_error_pct``, ``<name>_max_abs_error_pct``), plus
         ``damping_raw_error_pct`` (before the latency correction).
     """
-    seeds = [as_int(v, f"seeds[{i}]", low=0)
-             for i, v in enumerate(as_instances(seeds, "seeds", object, empty=False))]
+    seeds = list(as_int_list(seeds, "seeds", low=0))
     cases = ROBUSTNESS_CASES if cases is None else check_instance(cases, "cases", dict)
     n_trials = as_int(n_trials, "n_trials", low=1)
     duration = as_float(duration, "duration", low=0.0, low_open=True, unit="s")

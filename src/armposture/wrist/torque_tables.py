@@ -41,6 +41,7 @@ from .._validation import (
     as_generator,
     as_instances,
     as_int,
+    as_int_list,
     as_names,
     as_number_list,
     check_instance,
@@ -558,12 +559,9 @@ def coupling_sensitivity(
     Raises:
         InputError: no seeds, a negative scale, a non-positive lever or an unknown hold.
     """
-    seeds = tuple(as_int(v, f"seeds[{i}]", low=0)
-                  for i, v in enumerate(as_instances(seeds, "seeds", object, empty=False)))
+    seeds = as_int_list(seeds, "seeds", low=0)
     scales = as_number_list(scales, "scales", low=0.0)
-    levers = as_number_list(levers, "levers", unit="m")
-    if min(levers) <= 0:
-        raise InputError(f"levers must be distances > 0 [m], got {levers}.")
+    levers = as_number_list(levers, "levers", low=0.0, low_open=True, unit="m")
     holds = as_names(holds, "holds", ("moment", "mass"), empty=False)
     conditions = tuple(as_instances(conditions, "conditions", Condition, empty=False))
     check_instance(robot, "robot", PSAxisParameters)
