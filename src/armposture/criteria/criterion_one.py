@@ -55,7 +55,7 @@ from ..kinematics.manipulability import (
     manipulability,
     position_jacobian_kernel,
 )
-from ..kinematics.reach import check_reach, first_index
+from ..kinematics.reach import check_reach_kernel, first_index
 from ..kinematics.swivel import (
     BATCH,
     DEFAULT_REFERENCE,
@@ -287,7 +287,7 @@ def criterion_one_scalar(
     if not math.hypot(cf.fu, cf.fv) > TARGET_TOLERANCE * scale:
         _check_target(np.asarray(cf.fu), np.asarray(cf.fv), np.asarray(cf.gx),
                       np.asarray(cf.gy), np.asarray(cf.gz), scale)
-    if isinstance(elbow, str) and elbow in ("away_from_target", "toward_target"):
+    if elbow in ("away_from_target", "toward_target"):  # a str: checked above
         return float(cf.phi)
     _check_elbow(elbow)
     if _mirror(f, cf.gx, cf.gy, cf.gz, upper_arm_length, forearm_length):
@@ -318,7 +318,7 @@ def _check_reach(d, l1, l2) -> None:
             "give both upper_arm_length and forearm_length (positive, in metres) for the "
             f"reach check, got {l1!r} and {l2!r}."
         )
-    check_reach(d, l1, l2)
+    check_reach_kernel(d, l1, l2)  # l1, l2 checked above
 
 
 def _check_target(fu, fv, gx, gy, gz, scale) -> None:

@@ -123,9 +123,29 @@ def check_reach(distance: Any, upper_arm_length: float, forearm_length: float, *
                                                            tolerance)
     if type(distance) is not float:
         distance = as_array(distance, "distance", finite=False)
+    check_reach_kernel(distance, upper_arm_length, forearm_length, tolerance=tolerance,
+                       what=what, index=index)
+
+
+def check_reach_kernel(distance: Any, upper_arm_length: float, forearm_length: float, *,
+                       tolerance: float = REACH_TOLERANCE, what: str = "wrist",
+                       index: tuple[int, ...] | None = None) -> None:
+    """:func:`check_reach` without checks, for callers whose arguments are checked.
+
+    Args:
+        distance: distances [m], a float or a float array ``(...)``.
+        upper_arm_length: ``L1`` [m], a checked float > 0.
+        forearm_length: ``L2`` [m], a checked float > 0.
+        tolerance: relative tolerance [-], a checked float >= 0.
+        what: the name of the point, for the message.
+        index: report this index instead of the position in ``distance``.
+
+    Raises:
+        UnreachableError: as :func:`check_reach`.
+    """
     lo, hi = _bounds(upper_arm_length, forearm_length, tolerance)
     ok = in_reach_kernel(distance, lo, hi)
-    if np.all(ok):
+    if ok is True or np.all(ok):  # a float distance gives a bool: no numpy call
         return
     d = np.asarray(distance, dtype=float)
     i = first_index(~np.asarray(ok))
