@@ -44,7 +44,7 @@ from ..wrist.identification import (
     recovery_robustness,
     simulate_backdriven_test,
 )
-from ..wrist.inmotion3 import PAPER_PS_AXIS
+from ..wrist.inmotion3 import CONTROL_RATE, PAPER_PS_AXIS
 from ..wrist.pointing import matrix_relative_to_primary, primary_from_samples
 from ..wrist.recordings import hand_in_forearm_rotvecs, read_quaternion_csv
 from ..wrist.rotations import matrix_from_quat_wxyz, rotvec_from_matrix, rotvec_from_quat_wxyz
@@ -260,12 +260,21 @@ def run_study(
         for name, c in conds.items()
     }
     res["robot_stiffness"] = k_r
+
+    def clock_session(s: int, si: int, name: str) -> dict[str, np.ndarray]:
+        """Subject ``si``'s trials under ``name`` (number ``c`` in ``conds``) at seed ``s``.
+
+        The draws are ``default_rng([s, si, c])``; hand-held at 100 Hz, robot at 200 Hz.
+        """
+        game = ClockGame() if name == "hand-held" else ClockGame(rate=CONTROL_RATE)
+        rng = np.random.default_rng([s, si, list(conds).index(name)])
+        return simulate_trials(PAPER_LIKE_SUBJECTS[si], rng, robot_stiffness=k_r[name],
+                               game=game)
+
     clock_rows, sessions = [], {}
     for si, subj in enumerate(PAPER_LIKE_SUBJECTS):
         for name in conds:
-            game = ClockGame(rate=100.0 if name == "hand-held" else 200.0)
-            sub_rng = np.random.default_rng([seed, si, list(conds).index(name)])
-            sim = simulate_trials(subj, sub_rng, robot_stiffness=k_r[name], game=game)
+            sim = clock_session(seed, si, name)
             fit = fit_donders(sim["rotvec"])
             fit_deg = fit_donders(sim["rotvec"], degrees=True)
             sessions[(subj.name, name)] = (sim, fit)
@@ -309,30 +318,26 @@ def run_study(
         summary[name]["surface_distance_from_hand_held_deg"] = float(np.degrees(np.mean(d)))
     res["clock_game"] = summary
     # |C4|, |C6| hand-held and motors off over seeds: the same draws the loop above makes
-    # for a seed (default_rng([seed, subject, condition])), for those two conditions only.
+    # for a seed (clock_session), for those two conditions only.
     spread_seeds = list(range(seed, seed + N_SPREAD_SEEDS))
     res["clock_game_seeds"] = {"seeds": spread_seeds, **{
         name: {"C4_abs_mean": [summary[name]["C4_abs_mean"]],
                "C6_abs_mean": [summary[name]["C6_abs_mean"]]} for name in ("hand-held", "MO")}}
     for s in spread_seeds[1:]:
         for name in ("hand-held", "MO"):
-            c46 = []
-            for si, subj in enumerate(PAPER_LIKE_SUBJECTS):
-                sim = simulate_trials(
-                    subj, np.random.default_rng([s, si, list(conds).index(name)]),
-                    robot_stiffness=k_r[name],
-                    game=ClockGame(rate=100.0 if name == "hand-held" else 200.0))
-                c46.append(fit_donders(sim["rotvec"]).coefficients[:, [3, 5]])
+            c46 = [fit_donders(clock_session(s, si, name)["rotvec"]).coefficients[:, [3, 5]]
+                   for si in range(len(PAPER_LIKE_SUBJECTS))]
             c46_abs = np.abs(np.concatenate(c46)).mean(axis=0)
             res["clock_game_seeds"][name]["C4_abs_mean"].append(float(c46_abs[0]))
             res["clock_game_seeds"][name]["C6_abs_mean"].append(float(c46_abs[1]))
 
     # 3. Identification.
     _note(progress, "wrist: parameter recovery of the simulated PS axis (truth: paper values)")
-    ident = identify_ps_axis(
-        np.random.default_rng([seed, 100]), n_trials=2 if quick else 5,
-        duration=5.0 if quick else 10.0,
-    )
+    # The study's seed and the next ones (the report gives the mean and spread).
+    ident_seeds = list(range(seed, seed + N_TABLE_I_SEEDS))
+    idents = [identify_ps_axis(np.random.default_rng([s, 100]), n_trials=2 if quick else 5,
+                               duration=5.0 if quick else 10.0) for s in ident_seeds]
+    ident = idents[0]
     truth = PAPER_PS_AXIS
     res["identification"] = {
         "g_PS": ident.gravity, "b_PS": ident.damping, "b_PS_raw": ident.damping_raw,
@@ -346,13 +351,9 @@ def run_study(
         "gc_r2_mean": float(np.mean([f.r2 for f in ident.gc_fits])),
     }
     idr = res["identification"]
-    # The same recovery from the next seeds' tests (the report gives the mean and spread).
-    others = [identify_ps_axis(np.random.default_rng([s, 100]), n_trials=2 if quick else 5,
-                               duration=5.0 if quick else 10.0)
-              for s in range(seed + 1, seed + N_TABLE_I_SEEDS)]
     res["identification_seeds"] = {
-        "seeds": list(range(seed, seed + N_TABLE_I_SEEDS)),
-        **{k: [getattr(i, attr) for i in (ident, *others)] for k, attr in (
+        "seeds": ident_seeds,
+        **{k: [getattr(i, attr) for i in idents] for k, attr in (
             ("g_PS", "gravity"), ("b_PS", "damping"), ("B_PS", "inertia"),
             ("tau_0", "offset"))}}
     files["wrist_identification.csv"] = _csv_text(
@@ -411,7 +412,7 @@ def run_study(
         "seeds": spread_seeds, "tests_per_seed": n_tests,
         "FC3": [res["perceived_inertia"]["FC3"]["simulated"], *(
             float(np.mean([f.inertia for f in _backdriven_fits(
-                s, fc3, others[s - seed - 1].parameters, n_tests, test_duration)]))
+                s, fc3, idents[s - seed].parameters, n_tests, test_duration)]))
             for s in spread_seeds[1:])]}
     files["wrist_perceived_inertia.csv"] = _csv_text(
         ["condition", "K_P", "theory_eq3", "simulated", "deviation_pct", "perceived_damping",
@@ -554,8 +555,9 @@ def _backdriven_fits(seed: int, cond, estimates, n_tests: int, duration: float) 
     for k in range(n_tests):
         sim = simulate_backdriven_test(np.random.default_rng([seed, 200, k]), cond,
                                        estimates=estimates, duration=duration)
-        _, qd, qdd, tau = filtered_derivatives(sim.q_measured, sim.tau_sensed, 200.0)
-        fits.append(fit_inertia_friction(tau[200:-200], qd[200:-200], qdd[200:-200]))
+        _, qd, qdd, tau = filtered_derivatives(sim.q_measured, sim.tau_sensed, CONTROL_RATE)
+        edge = int(CONTROL_RATE)  # drop the filter's edge transients (1 s each side)
+        fits.append(fit_inertia_friction(tau[edge:-edge], qd[edge:-edge], qdd[edge:-edge]))
     return fits
 
 
