@@ -348,6 +348,11 @@ def _row_numbers(a: Analysis) -> dict[str, float]:
     return out
 
 
+def _run_size(quick: bool) -> tuple[int, int, float]:
+    """``(n_subjects, repeats, rate)`` of a quick or a default-size run (rate [Hz])."""
+    return (2, 1, QUICK_RATE_HZ) if quick else (5, 5, CONVERGED_RATE_HZ)
+
+
 def run_study(out_dir: Path, *, quick: bool = False, seed: int = 0,
               progress: Callable[[str], None] | None = None,
               criterion_two: bool = True, subject: str = INDEPENDENT_MODEL,
@@ -381,9 +386,10 @@ def run_study(out_dir: Path, *, quick: bool = False, seed: int = 0,
     if subject not in SUBJECT_MODELS:
         raise InputError(f"subject must be one of {', '.join(SUBJECT_MODELS)}, got {subject!r}")
     out_dir = Path(out_dir)
-    n_subjects = n_subjects or (2 if quick else 5)
-    repeats = repeats or (1 if quick else 5)
-    rate = float(rate or (QUICK_RATE_HZ if quick else CONVERGED_RATE_HZ))
+    default_subjects, default_repeats, default_rate = _run_size(quick)
+    n_subjects = n_subjects or default_subjects
+    repeats = repeats or default_repeats
+    rate = float(rate or default_rate)
     if not (math.isfinite(rate) and rate > 0):
         raise InputError(f"rate must be a positive sampling rate [Hz], got {rate!r}")
     if progress:
@@ -410,7 +416,7 @@ def report_section(out_dir: Path, *, quick: bool, progress=None, criterion_two: 
     """
     a, tables, figs = run_study(Path(out_dir), quick=quick, progress=progress,
                                 criterion_two=criterion_two, subject=subject)
-    rate = QUICK_RATE_HZ if quick else CONVERGED_RATE_HZ
+    n_subjects, repeats, rate = _run_size(quick)
     n_seeds = N_SEEDS_QUICK if quick else N_SEEDS_DEFAULT
     if progress:
         progress(f"every estimator again on seeds 1-{n_seeds - 1} (the spread over seeds)")
@@ -418,8 +424,8 @@ def report_section(out_dir: Path, *, quick: bool, progress=None, criterion_two: 
     # may flip from one seed to another)
     per_seed = [_row_numbers(a)] + [
         _row_numbers(_simulate_and_analyse(
-            s, subject=subject, rate=rate, n_subjects=2 if quick else 5,
-            repeats=1 if quick else 5, criterion_two=criterion_two)[0])
+            s, subject=subject, rate=rate, n_subjects=n_subjects, repeats=repeats,
+            criterion_two=criterion_two)[0])
         for s in range(1, n_seeds)]
     # what each number owes to the construction of the simulated subject
     why = {
@@ -445,10 +451,8 @@ def report_section(out_dir: Path, *, quick: bool, progress=None, criterion_two: 
     metrics: dict[str, float] = {}
 
     def ours(key: str) -> tuple[float | str, str]:
-        values = [m[key] for m in per_seed if key in m]
-        if len(values) < 2:  # one seed only: no spread to give
-            return round(per_seed[0][key], 2), ONE_SEED
-        return over_seeds(values, digits=2)
+        # one seed only: over_seeds gives the value and ONE_SEED (no spread)
+        return over_seeds([m[key] for m in per_seed if key in m], digits=2)
 
     first = per_seed[0]
     for src, (pm, px) in PAPER_CONSISTENCY_DEG.items():
