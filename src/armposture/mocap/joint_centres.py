@@ -28,7 +28,7 @@ from __future__ import annotations
 
 from collections.abc import Iterable, Iterator
 from dataclasses import dataclass, field, fields
-from typing import Any
+from typing import Any, get_args
 
 import numpy as np
 
@@ -103,8 +103,7 @@ class _MarkerRule(CheckedFields):
                 continue
             for item in as_instances(value, label, (str, tuple, list), empty=False):
                 if not isinstance(item, str):
-                    for n in as_instances(item, label, str, empty=False):
-                        as_text(n, label)
+                    as_instances(item, label, str, empty=False)
         super().__post_init__()
 
     def markers(self) -> tuple[str, ...]:
@@ -244,9 +243,8 @@ class ArmMarkerMap:
         as_text(self.name, "ArmMarkerMap.name")
         as_choice(self.side, "ArmMarkerMap.side", ("right", "left"))
         as_text(self.lab_axes, "ArmMarkerMap.lab_axes")
-        rules = (Marker, Midpoint, EpicondyleOffset, AcromionOffset, FunctionalSphere)
         for name in ("shoulder", "elbow", "wrist"):
-            check_instance(getattr(self, name), f"ArmMarkerMap.{name}", rules)
+            check_instance(getattr(self, name), f"ArmMarkerMap.{name}", get_args(PointRule))
 
     def required_markers(self) -> tuple[str, ...]:
         """Every marker the mapping reads."""
