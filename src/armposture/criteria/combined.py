@@ -25,7 +25,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from .._validation import as_array, as_float, as_vectors, check_instance
+from .._validation import as_array, as_broadcast_arrays, as_float, as_vectors, check_instance
 from ..exceptions import DegenerateFitError, InputError, ShapeError
 from ..kinematics.angles import wrap_angle
 from ..kinematics.swivel import swivel_angle
@@ -60,17 +60,7 @@ def combine(swivel_one: Any, swivel_two: Any, weight: float | None = None) -> np
     w = load_combined().weight if weight is None else as_float(weight, "weight")
     if not (0.0 <= w <= 1.0):
         raise InputError(f"weight must be in [0, 1], got {w}.", argument="weight")
-    a = as_array(swivel_one, "swivel_one")
-    b = as_array(swivel_two, "swivel_two")
-    if a.shape != b.shape:
-        try:
-            np.broadcast_shapes(a.shape, b.shape)
-        except ValueError:
-            raise ShapeError(
-                f"swivel_one {a.shape} and swivel_two {b.shape} must broadcast together "
-                f"(the two estimates of the same samples).",
-                argument="swivel_two",
-            ) from None
+    a, b = as_broadcast_arrays(swivel_one=swivel_one, swivel_two=swivel_two)
     return wrap_angle(a + (1.0 - w) * wrap_angle(b - a))
 
 

@@ -50,11 +50,16 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from .._validation import as_array, as_flag, as_float, as_vectors, check_instance
+from .._validation import (
+    as_broadcast_arrays,
+    as_flag,
+    as_float,
+    as_vectors,
+    check_instance,
+)
 from ..exceptions import (
     InputError,
     JointLimitError,
-    ShapeError,
     SingularConfigurationError,
     UnreachableError,
 )
@@ -98,15 +103,9 @@ def joint_work(torque_start: Any, torque_end: Any, delta_q: Any) -> np.ndarray:
 
 def _work_arrays(torque_start: Any, torque_end: Any,
                  delta_q: Any) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    arrays = (as_array(torque_start, "torque_start"), as_array(torque_end, "torque_end"),
-              as_array(delta_q, "delta_q"))
-    try:
-        np.broadcast_shapes(*(a.shape for a in arrays))
-    except ValueError:
-        raise ShapeError(
-            "torque_start, torque_end and delta_q must broadcast together, got shapes "
-            + ", ".join(str(a.shape) for a in arrays) + ".") from None
-    return arrays
+    t0, t1, dq = as_broadcast_arrays(torque_start=torque_start, torque_end=torque_end,
+                                     delta_q=delta_q)
+    return t0, t1, dq
 
 
 def _joint_work(t0: np.ndarray, t1: np.ndarray, dq: np.ndarray) -> np.ndarray:
