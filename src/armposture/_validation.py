@@ -211,11 +211,12 @@ def as_vectors(value: Any, name: str, size: int = 3, *, finite: bool = True) -> 
     return arr
 
 
-def as_broadcast_vectors(size: int = 3, **named: Any) -> list[np.ndarray]:
+def as_broadcast_vectors(size: int = 3, *, finite: bool = True, **named: Any) -> list[np.ndarray]:
     """Check several ``(..., size)`` arrays and broadcast them together.
 
     Args:
         size: required length of the last axis.
+        finite: if true, NaN and inf raise :class:`NonFiniteError`.
         **named: the arrays, by argument name (the names appear in messages).
 
     Returns:
@@ -225,7 +226,7 @@ def as_broadcast_vectors(size: int = 3, **named: Any) -> list[np.ndarray]:
         ShapeError, NonFiniteError: a malformed array.
         InputError: the shapes do not broadcast.
     """
-    arrays = [as_vectors(value, name, size) for name, value in named.items()]
+    arrays = [as_vectors(value, name, size, finite=finite) for name, value in named.items()]
     try:
         return list(np.broadcast_arrays(*arrays))
     except ValueError:

@@ -19,7 +19,13 @@ from __future__ import annotations
 
 import numpy as np
 
-from .._validation import as_array, as_rotation_matrices, as_text, as_vectors
+from .._validation import (
+    as_array,
+    as_broadcast_vectors,
+    as_rotation_matrices,
+    as_text,
+    as_vectors,
+)
 from ..exceptions import InputError, NonFiniteError, ShapeError, SingularConfigurationError
 
 __all__ = [
@@ -105,14 +111,10 @@ def thorax_rotation(ij: np.ndarray, c7: np.ndarray, px: np.ndarray, t8: np.ndarr
         SingularConfigurationError: the four markers are collinear in a frame.
     """
     ij, c7, px, t8 = (
-        _no_inf(as_vectors(v, n, finite=False), n)
-        for v, n in ((ij, "ij"), (c7, "c7"), (px, "px"), (t8, "t8"))
+        _no_inf(v, n) for v, n in zip(
+            as_broadcast_vectors(finite=False, ij=ij, c7=c7, px=px, t8=t8),
+            ("ij", "c7", "px", "t8"), strict=True)
     )
-    try:
-        np.broadcast_shapes(ij.shape, c7.shape, px.shape, t8.shape)
-    except ValueError:
-        raise ShapeError(f"ij, c7, px, t8 must have the same number of frames, got shapes "
-                         f"{ij.shape}, {c7.shape}, {px.shape}, {t8.shape}.") from None
     upper = 0.5 * (ij + c7)
     lower = 0.5 * (px + t8)
     up = upper - lower

@@ -36,7 +36,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .._validation import as_array, as_vectors
+from .._validation import as_broadcast_arrays, as_vectors
 from ..exceptions import DegenerateFitError, InputError, ShapeError
 from .rotations import angle_vector_from_rotvec
 
@@ -70,12 +70,8 @@ def donders_design(r_y, r_z) -> np.ndarray:
 
 
 def _broadcast_pair(r_y, r_z) -> tuple[np.ndarray, np.ndarray]:
-    y, z = as_array(r_y, "r_y"), as_array(r_z, "r_z")
-    try:
-        y_b, z_b = np.broadcast_arrays(y, z)
-        return y_b, z_b
-    except ValueError:
-        raise ShapeError(f"r_y {y.shape} and r_z {z.shape} do not broadcast.") from None
+    y_b, z_b = np.broadcast_arrays(*as_broadcast_arrays(r_y=r_y, r_z=r_z))
+    return y_b, z_b
 
 
 def donders_surface(coefficients, r_y, r_z) -> np.ndarray:

@@ -41,6 +41,7 @@ import numpy as np
 
 from .._validation import (
     as_array,
+    as_broadcast_vectors,
     as_flag,
     as_rotation_matrices,
     as_vectors,
@@ -460,13 +461,7 @@ def compose_rotvec(rotvec_a, rotvec_b) -> np.ndarray:
     Raises:
         SingularConfigurationError: where the composition is a 180-degree rotation.
     """
-    a = as_vectors(rotvec_a, "rotvec_a")
-    b = as_vectors(rotvec_b, "rotvec_b")
-    try:
-        np.broadcast_shapes(a.shape, b.shape)
-    except ValueError:
-        raise ShapeError(f"rotvec_a and rotvec_b must have broadcastable batches, got shapes "
-                         f"{a.shape} and {b.shape}.") from None
+    a, b = as_broadcast_vectors(rotvec_a=rotvec_a, rotvec_b=rotvec_b)
     qa, qb = _quat_from_rotvec(a), _quat_from_rotvec(b)
     return _rotvec_from_quat(_quat_multiply(qa, qb), "composition")
 
