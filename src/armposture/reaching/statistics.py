@@ -76,7 +76,8 @@ _MIN_VAR = math.radians(FLAT_ESTIMATE_SD_DEG) ** 2
 
 
 def _check(trials: Sequence[Trial], swivels: Sequence[np.ndarray],
-           name: str = "swivels") -> None:
+           name: str = "swivels") -> list[np.ndarray]:
+    """Check one swivel array per trial; return them as float64 arrays (NaN allowed)."""
     for arg, value in (("trials", trials), (name, swivels)):
         if isinstance(value, str | bytes) or not isinstance(value, Sequence | np.ndarray) or (
                 isinstance(value, np.ndarray) and value.ndim == 0):
@@ -87,12 +88,18 @@ def _check(trials: Sequence[Trial], swivels: Sequence[np.ndarray],
             raise InputError(f"trials[{i}] must be a Trial, got {type(t).__name__}")
     if len(trials) != len(swivels):
         raise InputError(f"{len(trials)} trials but {len(swivels)} arrays in {name}")
+    arrays = []
     for i, (t, s) in enumerate(zip(trials, swivels, strict=True)):
-        as_array(s, f"{name}[{i}]", finite=False)  # NaN: a sample without an estimate
+        arrays.append(as_array(s, f"{name}[{i}]", finite=False))  # NaN: no estimate
         if np.shape(s) != t.time.shape:
             raise InputError(
                 f"trial {t.subject} {t.spec}: swivel shape {np.shape(s)} != time {t.time.shape}"
             )
+    return arrays
+
+
+def _check_window(window: object) -> float:
+    return as_float(window, "window", low=0.0, low_open=True, unit="s")
 
 
 def start_end(
@@ -113,7 +120,7 @@ def start_end(
         ShapeError: ``swivel`` does not have one value per frame of the trial.
     """
     check_instance(trial, "trial", Trial)
-    window = as_float(window, "window", low=0.0, low_open=True, unit="s")
+    window = _check_window(window)
     t = trial.time
     phi = as_array(swivel, "swivel", finite=False)
     if phi.shape != t.shape:
@@ -122,6 +129,11 @@ def start_end(
             f"got shape {phi.shape}.",
             argument="swivel",
         )
+    return _start_end(t, phi, window)
+
+
+def _start_end(t: np.ndarray, phi: np.ndarray, window: float) -> tuple[float, float]:
+    """:func:`start_end` of checked times, swivels (same shape) and window."""
     first = t <= t[0] + window + 1e-12
     last = t >= t[-1] - window - 1e-12
 
@@ -168,11 +180,18 @@ def target_postures(
     trials: Sequence[Trial], swivels: Sequence[np.ndarray], window: float = POSTURE_WINDOW_S
 ) -> dict[tuple[str, int], TargetPostures]:
     """Start and end postures per (subject, target) for one swivel source."""
-    _check(trials, swivels)
+    arrays = _check(trials, swivels)
+    return _target_postures(trials, arrays, _check_window(window))
+
+
+def _target_postures(
+    trials: Sequence[Trial], swivels: Sequence[np.ndarray], window: float
+) -> dict[tuple[str, int], TargetPostures]:
+    """:func:`target_postures` of checked trials, float64 swivels and window."""
     starts: dict[tuple[str, int], list[float]] = defaultdict(list)
     ends: dict[tuple[str, int], list[float]] = defaultdict(list)
     for trial, sw in zip(trials, swivels, strict=True):
-        a, b = start_end(trial, sw, window)
+        a, b = _start_end(trial.time, sw, window)
         starts[(trial.subject, trial.spec.start)].append(a)
         ends[(trial.subject, trial.spec.end)].append(b)
     keys = sorted(set(starts) | set(ends))
@@ -223,10 +242,11 @@ def systematic_errors(
     window: float = POSTURE_WINDOW_S,
 ) -> dict[tuple[str, int], dict[str, float]]:
     """Per (subject, target): mean est - mean measured, start and end postures [rad]."""
-    _check(trials, measured, "measured")
-    _check(trials, estimated, "estimated")
-    m = target_postures(trials, measured, window)
-    e = target_postures(trials, estimated, window)
+    measured = _check(trials, measured, "measured")
+    estimated = _check(trials, estimated, "estimated")
+    window = _check_window(window)
+    m = _target_postures(trials, measured, window)
+    e = _target_postures(trials, estimated, window)
     return {
         k: {
             "start": float(wrap_angle(e[k].start_mean - m[k].start_mean)),
@@ -302,12 +322,13 @@ def mean_target_errors(
     window: float = POSTURE_WINDOW_S,
 ) -> dict[tuple[str, int], float]:
     """MEAN_target per (subject, target): mean |est - measured| of the target postures [rad]."""
-    _check(trials, measured, "measured")
-    _check(trials, estimated, "estimated")
+    measured = _check(trials, measured, "measured")
+    estimated = _check(trials, estimated, "estimated")
+    window = _check_window(window)
     errs: dict[tuple[str, int], list[float]] = defaultdict(list)
     for trial, m, e in zip(trials, measured, estimated, strict=True):
-        ma, mb = start_end(trial, m, window)
-        ea, eb = start_end(trial, e, window)
+        ma, mb = _start_end(trial.time, m, window)
+        ea, eb = _start_end(trial.time, e, window)
         errs[(trial.subject, trial.spec.start)].append(abs(float(wrap_angle(ea - ma))))
         errs[(trial.subject, trial.spec.end)].append(abs(float(wrap_angle(eb - mb))))
     return {k: float(np.nanmean(v)) for k, v in sorted(errs.items())}
