@@ -25,9 +25,10 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from .._validation import as_array, as_broadcast_arrays, as_float, as_vectors, check_instance
+from .._validation import as_array, as_broadcast_arrays, as_float, as_vectors
 from ..exceptions import DegenerateFitError, InputError, ShapeError
 from ..kinematics.angles import wrap_angle
+from ..kinematics.geometry import check_arm
 from ..kinematics.swivel import swivel_angle
 from .config import CriterionTwoConfig, load_combined
 
@@ -159,11 +160,10 @@ def fit_weight_to_recording(
         ``(fit, series)`` with the series ``measured``, ``one``, ``two``,
         ``combined`` (swivel angles [rad], ``(frames,)``).
     """
-    from ..kinematics import Arm as ArmClass
     from .criterion_one import criterion_one
     from .criterion_two import criterion_two
 
-    check_instance(arm, "arm", ArmClass)
+    check_arm(arm)
     s = as_vectors(shoulder, "shoulder")
     e = as_vectors(elbow, "elbow")
     w = as_vectors(wrist, "wrist")

@@ -50,6 +50,7 @@ import numpy as np
 
 from .._validation import as_broadcast_vectors, as_float, as_vectors
 from ..exceptions import InputError, ShapeError, SingularConfigurationError, UnreachableError
+from ..kinematics.geometry import check_arm
 from ..kinematics.manipulability import (
     frame_jacobian_and_position,
     manipulability,
@@ -370,10 +371,9 @@ def manipulability_projection(
     Returns:
         ``(projection, u1)``: the projection [m] and ``u1``, shape ``(3,)``.
     """
-    from .._validation import as_choice, check_instance
-    from ..kinematics import Arm as ArmClass
+    from .._validation import as_choice
 
-    check_instance(arm, "arm", ArmClass)
+    check_arm(arm)
     q = as_vectors(q, "q", arm.nq)
     target = as_vectors(target, "target")
     as_choice(jacobian, "jacobian", ("shoulder_angular_velocity", "joint_rates"))
@@ -459,12 +459,11 @@ def criterion_one_brute_force(
             target at the wrist or on the shoulder-wrist line (as :func:`criterion_one`).
         JointLimitError: ``feasible_only`` and no feasible grid angle.
     """
-    from .._validation import as_flag, check_instance
+    from .._validation import as_flag
     from ..exceptions import JointLimitError
-    from ..kinematics import Arm as ArmClass
     from .swivel_fan import SwivelFan
 
-    check_instance(arm, "arm", ArmClass)
+    check_arm(arm)
     if resolution is None or jacobian is None:
         cfg = load_criterion_one()
         resolution = cfg.resolution if resolution is None else resolution

@@ -64,6 +64,7 @@ from ..exceptions import (
     UnreachableError,
 )
 from ..kinematics import wrap_angle, wrap_angle_closed_below
+from ..kinematics.geometry import check_arm
 from .config import CriterionTwoConfig, load_criterion_two
 from .filtering import SmoothedTrajectory, check_time, smooth_trajectory
 
@@ -161,7 +162,7 @@ class LockedWristDynamics:
         import pinocchio as pin
 
         if not hasattr(arm, "model"):  # only the Pinocchio model is read
-            _check_arm(arm)
+            check_arm(arm)
 
         self._pin = pin
         self.model = arm.model
@@ -242,13 +243,6 @@ class CriterionTwoResult:
     def total_work(self) -> float:
         """Sum of the step costs [J]."""
         return float(np.sum(self.work))
-
-
-def _check_arm(arm: object) -> None:
-    """Refuse anything but an :class:`armposture.Arm` (None, text, a number...)."""
-    from ..kinematics import Arm as ArmClass
-
-    check_instance(arm, "arm", ArmClass)
 
 
 def _check_reach(arm: Arm, wrist: np.ndarray) -> None:
@@ -527,7 +521,7 @@ class GreedyStepper:
                  native: bool | None = None) -> None:
         from ..exceptions import ModelError
 
-        _check_arm(arm)
+        check_arm(arm)
         check_instance(config, "config", CriterionTwoConfig)
 
         self.native = None
@@ -861,7 +855,7 @@ def criterion_two(
             set of the first sample; by default it is moved to the nearest feasible
             angle (``result.moved[0]``).
     """
-    _check_arm(arm)
+    check_arm(arm)
     if config is not None:
         check_instance(config, "config", CriterionTwoConfig)
     config = config or load_criterion_two()

@@ -64,7 +64,7 @@ from ..exceptions import (
 )
 from ..kinematics import Arm, nearest_feasible, wrap_angle_closed_below
 from ..kinematics import ik_kernel as K
-from ..kinematics.geometry import LIMIT_TOLERANCE
+from ..kinematics.geometry import LIMIT_TOLERANCE, check_arm
 from ..kinematics.reach import unreachable
 from ..kinematics.swivel import FAST_SCALAR, GEOMETRY_TOLERANCE, swivel_angle
 from ..model.anthropometry import DEFAULT_HEIGHT
@@ -203,10 +203,7 @@ class SwivelStream:
             if not isinstance(value, str) or value not in choices:
                 raise InputError(f"{name} must be one of {', '.join(map(repr, choices))}, "
                                  f"got {value!r}.", argument=name)
-        if arm is None or not hasattr(arm, "geometry"):
-            raise InputError(
-                f"arm must be an armposture.Arm (armposture.load_exo_ul7()), got {arm!r}."
-            )
+        check_arm(arm)
         rate = as_float(rate, "rate", low=0.0, low_open=True, unit="Hz")
         height = as_float(height, "height", low=0.0, low_open=True, unit="m")
         self.arm = arm

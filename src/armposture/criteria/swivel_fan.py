@@ -20,6 +20,7 @@ import numpy as np
 
 from ..exceptions import ModelError
 from ..kinematics.fan import Fan
+from ..kinematics.geometry import check_arm
 
 if TYPE_CHECKING:
     from ..kinematics import Arm
@@ -41,10 +42,7 @@ class SwivelFan:
     """
 
     def __init__(self, arm: Arm) -> None:
-        from .._validation import check_instance
-        from ..kinematics import Arm as ArmClass
-
-        check_instance(arm, "arm", ArmClass)
+        check_arm(arm)
         if arm.nq < 4:
             raise ModelError("the arm model needs at least 4 joints (3 shoulder, 1 elbow).")
         self.arm = arm
