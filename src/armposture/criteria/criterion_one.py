@@ -374,9 +374,9 @@ def manipulability_projection(
     from .._validation import as_choice
 
     check_arm(arm)
-    q = as_vectors(q, "q", arm.nq)
     target = as_vectors(target, "target")
     as_choice(jacobian, "jacobian", ("shoulder_angular_velocity", "joint_rates"))
+    # checks q (as_vectors(q, "q", nq), then one configuration)
     jac, w = frame_jacobian_and_position(arm.model, arm.data, q, arm.geometry.frame_ids["wrist"])
     s = np.asarray(arm.shoulder, dtype=float)
     jv = jac[:, :4]
