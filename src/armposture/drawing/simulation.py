@@ -157,14 +157,14 @@ def draw_parameters(ranges: RandomRanges, draws: int, seed: int) -> dict[str, np
     check_instance(ranges, "ranges", RandomRanges)
     draws = as_int(draws, "draws", low=1)
     rng = np.random.default_rng(as_int(seed, "seed", low=0))
-    return {n: rng.uniform(*ranges.bounds[n], size=int(draws)) for n in _NAMES}
+    return {n: rng.uniform(*ranges.bounds[n], size=draws) for n in _NAMES}
 
 
 def phase_grid(step_deg: float = 15.0) -> np.ndarray:
     """Phase lags ``0, step, ..., 360 - step`` [rad] (24 values for 15 degrees)."""
     step_deg = as_float(step_deg, "step_deg", low=0.0, low_open=True, unit="deg")
     count = 360.0 / step_deg
-    if not (step_deg > 0 and abs(count - round(count)) < 1e-9):
+    if abs(count - round(count)) >= 1e-9:
         raise InputError(f"step_deg must divide 360, got {step_deg!r}.")
     return np.deg2rad(step_deg * np.arange(round(count)))
 
