@@ -605,7 +605,7 @@ def as_rotation_matrices(value: Any, name: str = "R", *, atol: float = 1e-6) -> 
     return R
 
 
-def side_sign(side: str) -> float:
+def side_sign(side: object) -> float:
     """The mirror sign of an arm: ``+1.0`` for ``"right"``, ``-1.0`` for ``"left"``.
 
     Raises:

@@ -49,6 +49,7 @@ from .._validation import (
     as_vectors,
     check_instance,
     check_tolerance,
+    side_sign,
 )
 from ..exceptions import DegenerateFitError, InputError
 from ..kinematics.angles import wrap_angle_closed_below
@@ -619,9 +620,7 @@ def joint_trajectory(
     check_instance(arm, "arm", Arm)
     check_instance(params, "params", SinusoidParameters)
     chosen = (arm.side or "right") if side is None or (isinstance(side, str) and not side) else side
-    if not isinstance(chosen, str) or chosen not in ("right", "left"):
-        raise InputError(f"side must be 'right' or 'left', got {chosen!r}.")
-    side = "right" if chosen == "right" else "left"
+    side = "right" if side_sign(chosen) > 0 else "left"
     if params.shape != ():
         raise InputError(f"params must be scalar (one figure), got batch shape {params.shape}.")
     th, et, be, al = orientation_angles(params, time, period)

@@ -43,7 +43,7 @@ from typing import Any, Literal, NamedTuple, TypedDict, Unpack
 
 import numpy as np
 
-from .._validation import as_float, as_int
+from .._validation import as_choice, as_float, as_int
 from ..exceptions import DegenerateFitError, InputError, TrajectoryError
 from ._trajectory import Closed, check_closed, check_time_values
 
@@ -162,8 +162,7 @@ def velocity_acceleration(
         TrajectoryError: too short, time not increasing; for ``"spectral"`` also not
             closed or not uniformly sampled.
     """
-    if not isinstance(method, str) or method not in ("auto", "spectral", "gradient"):
-        raise InputError(f"method must be 'auto', 'spectral' or 'gradient', got {method!r}.")
+    as_choice(method, "method", ("auto", "spectral", "gradient"))
     t, p = check_time_values(time, positions, "positions", 3)
     if method != "gradient":
         try:

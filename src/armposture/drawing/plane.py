@@ -31,7 +31,7 @@ from typing import Any, Literal
 
 import numpy as np
 
-from .._validation import as_broadcast_arrays, as_vectors
+from .._validation import as_broadcast_arrays, as_choice, as_vectors
 from ..exceptions import DegenerateFitError, InputError
 from ._trajectory import Closed, check_closed
 from .angles import Side, base_from_st, st_from_base
@@ -219,8 +219,7 @@ def plane_of_motion(
         ...                                         plane.slant)]
         [0.0, 0.0, -90.0]
     """
-    if not isinstance(frame, str) or frame not in ("base", "st"):
-        raise InputError(f"frame must be 'base' or 'st', got {frame!r}.")
+    as_choice(frame, "frame", ("base", "st"))
     closed = check_closed(time, positions, cycles=cycles, closure_tolerance=closure_tolerance)
     p_in = closed.values
     p = st_from_base(p_in, side) if frame == "base" else p_in

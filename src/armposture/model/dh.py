@@ -49,8 +49,15 @@ from typing import NamedTuple
 
 import numpy as np
 
-from .._validation import as_array, as_flag, as_float, as_vectors, check_instance
-from ..exceptions import InputError, ShapeError
+from .._validation import (
+    as_array,
+    as_flag,
+    as_float,
+    as_vectors,
+    check_instance,
+    side_sign,
+)
+from ..exceptions import ShapeError
 
 __all__ = [
     "SIDES",
@@ -128,8 +135,7 @@ class ModifiedDH(NamedTuple):
 
 def check_side(side: object) -> str:
     """Return ``side`` if it is ``"right"`` or ``"left"``, else raise :class:`InputError`."""
-    if not isinstance(side, str) or side not in SIDES:
-        raise InputError(f"side must be 'right' or 'left', got {side!r}.")
+    side_sign(side)  # the InputError for anything but "right" or "left"
     return str(side)
 
 
