@@ -53,6 +53,7 @@ __all__ = [
     "check_body_mass",
     "check_height",
     "check_segment_length",
+    "SEGMENT_RANGE",
 ]
 
 SEXES: tuple[str, str] = ("male", "female")
@@ -106,7 +107,9 @@ REFERENCE_STATURE: dict[str, float] = {"male": 1.741, "female": 1.735}
 # catch unit mistakes such as a height in cm or a mass in g, not unusual people).
 _MASS_RANGE = (20.0, 300.0)  # [kg]
 _HEIGHT_RANGE = (1.0, 2.5)  # [m]
-_SEGMENT_RANGE = (0.1, 0.6)  # [m], upper arm and forearm
+#: Plausible upper-arm and forearm length [m] (shoulder to elbow, elbow to wrist
+#: centre): the range :func:`check_segment_length` accepts.
+SEGMENT_RANGE: tuple[float, float] = (0.1, 0.6)
 
 
 @dataclass(frozen=True)
@@ -171,7 +174,7 @@ def check_height(height: object) -> float:
 
 def check_segment_length(length: object, name: str) -> float:
     """Validate an upper-arm or forearm length [m] (finite, 0.1-0.6 m)."""
-    return _check_scalar(length, name, "m", _SEGMENT_RANGE)
+    return _check_scalar(length, name, "m", SEGMENT_RANGE)
 
 
 def _check_sex(sex: object) -> str:

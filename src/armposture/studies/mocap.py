@@ -22,6 +22,7 @@ from ..exceptions import InputError
 from ..mocap.analysis import RecordingAnalysis, analyse_recording
 from ..mocap.recording import Recording
 from ..mocap.segments import segment_lengths
+from ..model.anthropometry import SEGMENT_RANGE
 from ._output import pyplot, save_figure, write_csv, write_json
 
 __all__ = ["RECORDING_READERS", "PLAUSIBLE_SEGMENT_M", "read_recording", "write_analysis",
@@ -138,8 +139,9 @@ def analyse_recording_file(path: str | os.PathLike[str], out_dir: str | os.PathL
 
 
 #: Plausible mean human segment lengths [m] (upper arm and forearm, shoulder to elbow
-#: and elbow to wrist centre), the range the arm models accept.
-PLAUSIBLE_SEGMENT_M = (0.1, 0.6)
+#: and elbow to wrist centre), the range the arm models accept
+#: (:data:`armposture.model.anthropometry.SEGMENT_RANGE`).
+PLAUSIBLE_SEGMENT_M = SEGMENT_RANGE
 
 
 def check_segment_units(analysis: RecordingAnalysis, path: str | os.PathLike[str]) -> None:
